@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(optiwb VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(OWB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OWB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OWB_WERROR "Treat warnings as errors" OFF)
+option(OWB_NATIVE "Tune for this machine (-march=native)" OFF)
+
+# The paths every part of the build agrees on: the shared/ folder beside the checkout (spec,
+# robot meshes) is only read by tests; the planner itself never needs it.
+set(OWB_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder (tests only)")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(fcl REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_library(owb_warnings INTERFACE)
+target_compile_options(owb_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+  -Wold-style-cast -Woverloaded-virtual -Wimplicit-fallthrough
+  $<$<BOOL:${OWB_WERROR}>:-Werror>)
+if(OWB_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+add_subdirectory(kernels)
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(OWB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OWB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

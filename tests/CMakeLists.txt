@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# owb_add_test(<name> LABELS <labels...> SOURCES <files...>)
+function(owb_add_test name)
+  cmake_parse_arguments(T "" "" "LABELS;SOURCES" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE owb_engine GTest::gtest_main owb_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    OWB_SHARED_DIR="${OWB_SHARED_DIR}" OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+owb_add_test(kinematics_test LABELS unit SOURCES
+  kernels/arm_fk_test.cpp
+  kernels/arm_ik_test.cpp
+  kernels/urdf_chain.cpp
+)

@@ -1,0 +1,25 @@
+// The `optiwb` command: one binary, one subcommand per job.
+// Exit codes (problem.md §7): 0 optimal / ok, 1 infeasible, 2 bad input, 3 internal error,
+// 4 ddp_only, 5 time_limit or cancelled.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "demo_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"optiwb: optimal whole-body trajectories for mobile manipulators"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  owb::cli::AddDemoCommand(app, &exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "optiwb: internal error: %s\n", e.what());
+    return 3;
+  }
+  return exit_code;
+}
