@@ -4,6 +4,16 @@ add_library(owb_engine STATIC
   src/robot/robot_model.cpp
   src/robot/robot_kinematics.cpp
   src/problem/problem.cpp
+  src/problem/result.cpp
+  src/cost/trajectory_cost.cpp
+  src/parallel/executor.cpp
+  src/ddp/lattice.cpp
+  src/ddp/lattice_estimate.cpp
+  src/ddp/layer.cpp
+  src/ddp/feasibility.cpp
+  src/ddp/relaxation.cpp
+  src/ddp/node_checks.cpp
+  src/ddp/ddp_solver.cpp
 )
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings)
+target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb)

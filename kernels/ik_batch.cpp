@@ -5,7 +5,7 @@
 namespace owb::kern {
 
 int SolveIkBatch(const SrsArm& arm, const IkBatchTask& task, const double* x, const double* y,
-                 const double* h, int begin, int end, IkTableView out) {
+                 const double* h, int begin, int end, IkTableView out, bool filter_limits) {
   const Eigen::Matrix3d R_MB = task.R_BM.transpose();
   int written = 0;
   IkSolutions sol;
@@ -17,7 +17,7 @@ int SolveIkBatch(const SrsArm& arm, const IkBatchTask& task, const double* x, co
     const Eigen::Vector3d d = task.p_WF - Eigen::Vector3d(x[p], y[p], 0.0);
     const Eigen::Matrix3d R_MF = R_MB * (R_BW * task.R_WF);
     const Eigen::Vector3d p_MF = R_MB * (R_BW * d - task.p_BM);
-    const int n = SolveIkFixedQ3(arm, R_MF, p_MF, task.q3, true, &sol);
+    const int n = SolveIkFixedQ3(arm, R_MF, p_MF, task.q3, filter_limits, &sol);
     const int base = p * kMaxIkBranches;
     for (int k = 0; k < n; ++k) {
       for (int j = 0; j < kArmDof; ++j) out.q[j][base + k] = sol.q[k][j];

@@ -29,8 +29,9 @@ struct IkTableView {
 };
 
 /// Solves poses [begin, end) of the base-pose arrays (x, y, h); writes their slots only.
+/// With filter_limits only the solutions within the joint position limits are kept.
 /// Returns the number of solutions written.
 int SolveIkBatch(const SrsArm& arm, const IkBatchTask& task, const double* x, const double* y,
-                 const double* h, int begin, int end, IkTableView out);
+                 const double* h, int begin, int end, IkTableView out, bool filter_limits = true);
 
 }  // namespace owb::kern

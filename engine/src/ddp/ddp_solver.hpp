@@ -1,0 +1,35 @@
+// The DDP stage (paper §II-A): layers built and relaxed one waypoint after the other, then the
+// backtrack from the cheapest reachable node of the last layer.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <optional>
+
+#include "ddp/node_checks.hpp"
+#include "problem/problem.hpp"
+#include "problem/result.hpp"
+
+namespace owb {
+
+struct DdpControls {
+  int threads = 1;  ///< 1: the serial twin; 0: all cores
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  const std::atomic<bool>* cancel = nullptr;
+  /// Fraction of layers done; return false to cancel.
+  std::function<bool(double)> progress;
+};
+
+struct DdpOutcome {
+  PlanStatus status = PlanStatus::kInfeasible;  ///< kOptimal when a plan was found
+  std::string message;
+  DdpResult result;      ///< valid when status == kOptimal
+  double dp_cost = 0.0;  ///< the DP's accumulated optimal value I_opt(N)
+  Diagnostics diagnostics;
+  Stats stats;  ///< ik, feasibility, relaxation times; nodes; transitions; narrow-phase calls
+};
+
+DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpControls& controls);
+
+}  // namespace owb

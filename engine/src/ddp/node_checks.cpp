@@ -1,0 +1,100 @@
+#include "ddp/node_checks.hpp"
+
+#include "collision/collision_model.hpp"
+#include "forbidden/forbidden_map.hpp"
+
+namespace owb {
+
+struct NodeCheckData::Impl {
+  explicit Impl(const CollisionModel& model) : collision(model) {}
+  CollisionData collision;
+};
+
+NodeCheckData::NodeCheckData() = default;
+NodeCheckData::~NodeCheckData() = default;
+NodeCheckData::NodeCheckData(NodeCheckData&&) noexcept = default;
+NodeCheckData& NodeCheckData::operator=(NodeCheckData&&) noexcept = default;
+
+std::int64_t NodeCheckData::narrow_phase_calls() const {
+  return impl ? impl->collision.counters.narrow_phase_calls : 0;
+}
+
+void NodeCheckData::ResetCounters() {
+  if (impl) impl->collision.counters = CollisionCounters{};
+}
+
+struct NodeChecks::Impl {
+  Impl(const Problem& p)
+      : collision(p.robot, p.environment, p.planner),
+        forbidden(p.environment.forbidden),
+        envelope(p.robot.envelope),
+        footprint(p.planner.footprint),
+        motion(p.planner.base_motion),
+        forbidden_on(p.planner.constraints.forbidden_areas),
+        environment_on(p.planner.constraints.environment_collision) {}
+  CollisionModel collision;
+  ForbiddenMap forbidden;
+  Envelope envelope;
+  Footprint footprint;
+  BaseMotion motion;
+  bool forbidden_on;
+  bool environment_on;
+};
+
+NodeChecks::NodeChecks(const Problem& problem) : impl_(std::make_unique<Impl>(problem)) {
+  shadow_active_ = impl_->collision.ShadowActive();
+}
+
+NodeChecks::~NodeChecks() = default;
+
+NodeCheckData NodeChecks::MakeData() const {
+  NodeCheckData d;
+  d.impl = std::make_unique<NodeCheckData::Impl>(impl_->collision);
+  return d;
+}
+
+PoseVerdict NodeChecks::CheckPose(double x, double y, double h, bool last_waypoint,
+                                  NodeCheckData& data) const {
+  PoseVerdict v;
+  if (impl_->forbidden_on && !impl_->forbidden.empty()) {
+    v.forbidden = impl_->forbidden.PoseForbidden(impl_->footprint, impl_->envelope, x, y, h);
+    if (v.forbidden) return v;  // its nodes are counted under forbidden_area
+  }
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.linear() = Eigen::AngleAxisd(h, Eigen::Vector3d::UnitZ()).matrix();
+  X_WB.translation() = Eigen::Vector3d(x, y, 0.0);
+  if (impl_->environment_on) {
+    v.environment_hit = !impl_->collision.RoverEnvironmentFree(X_WB, &data.impl->collision);
+  }
+  if (last_waypoint && shadow_active_) {
+    v.shadow_hit = !impl_->collision.RoverShadowFree(X_WB, &data.impl->collision);
+  }
+  return v;
+}
+
+bool NodeChecks::SelfCollides(const std::array<Eigen::Vector3d, 6>& p_B,
+                              NodeCheckData& data) const {
+  return !impl_->collision.SelfCollisionFree(p_B, &data.impl->collision);
+}
+
+bool NodeChecks::ArmEnvironmentCollides(const std::array<Eigen::Vector3d, 6>& p_W,
+                                        NodeCheckData& data) const {
+  return !impl_->collision.ArmEnvironmentFree(p_W, &data.impl->collision);
+}
+
+bool NodeChecks::ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W,
+                            NodeCheckData& data) const {
+  return !impl_->collision.ArmShadowFree(p_W, &data.impl->collision);
+}
+
+bool NodeChecks::PathForbidden(double x0, double y0, double h0, double x1, double y1,
+                               double h1) const {
+  if (impl_->forbidden.empty()) return false;
+  BasePath path;
+  path.from = {x0, y0, h0};
+  path.to = {x1, y1, h1};
+  path.motion = impl_->motion;
+  return impl_->forbidden.PathForbidden(path, impl_->footprint, impl_->envelope);
+}
+
+}  // namespace owb

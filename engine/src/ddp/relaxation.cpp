@@ -1,0 +1,179 @@
+// problem.md §4 items 6–9 (transition constraints) and §5 (ζ_SNV·Δt = |Δq|²/Δt).
+#include "ddp/relaxation.hpp"
+
+#include <cmath>
+
+namespace owb {
+namespace {
+
+constexpr int kTargetPoseGrain = 16;
+
+bool Meets(double v, double limit) { return v <= limit * (1.0 + 1e-9) + 1e-12; }
+
+/// The base part of one pose pair, from the stencil or evaluated directly.
+struct PairBase {
+  double snv = 0.0;
+  double speed = 0.0;
+  double rate = 0.0;
+  BaseMotionKind kind = BaseMotionKind::kStay;
+};
+
+/// Best source for each of up to 8 target nodes of one target pose.
+struct TargetBest {
+  std::array<double, kern::kMaxIkBranches> cost;
+  std::array<std::int32_t, kern::kMaxIkBranches> src;
+  std::array<double, kern::kMaxIkBranches> speed;
+  std::array<double, kern::kMaxIkBranches> rate;
+  void Reset() {
+    cost.fill(kUnreachable);
+    src.fill(-1);
+  }
+};
+
+// All node pairs between source pose sp and target pose tp. Returns the pairs evaluated.
+std::int64_t RelaxPosePair(const IntervalRules& r, const Layer& src, int sp, const Layer& dst,
+                           int tp, const PairBase& base, TargetBest* best) {
+  const int s0 = src.poses.first[sp];
+  const int s1 = src.poses.first[sp + 1];
+  const int t0 = dst.poses.first[tp];
+  const int t1 = dst.poses.first[tp + 1];
+  const double inv_dt = 1.0 / r.dt;
+  const double w_snv = 1.0 - r.sigma;
+  std::int64_t evaluated = 0;
+  for (int s = s0; s < s1; ++s) {
+    const double from = src.best[s];
+    if (from == kUnreachable) continue;
+    if (r.base_acceleration) {
+      if (!Meets(std::abs(base.speed - src.base_speed[s]), r.base_a_max * r.dt_bar) ||
+          !Meets(std::abs(base.rate - src.base_rate[s]), r.base_alpha_max * r.dt_bar)) {
+        evaluated += t1 - t0;
+        continue;
+      }
+    }
+    for (int n = t0; n < t1; ++n) {
+      ++evaluated;
+      double sq = 0.0;
+      bool ok = true;
+      for (int j = 0; j < kern::kArmDof; ++j) {
+        const double d = dst.q[j][n] - src.q[j][s];
+        if (r.velocity && !(std::abs(d) <= r.v_lim[j])) {
+          ok = false;
+          break;
+        }
+        if (r.acceleration &&
+            !Meets(std::abs(d * inv_dt - src.qd[j][s]), r.a_max[j] * r.dt_bar)) {
+          ok = false;
+          break;
+        }
+        sq += d * d;
+      }
+      if (!ok) continue;
+      const double c = from + w_snv * (sq * inv_dt + base.snv);
+      const int slot = n - t0;
+      if (c < best->cost[slot] || (c == best->cost[slot] && s < best->src[slot])) {
+        best->cost[slot] = c;
+        best->src[slot] = s;
+        best->speed[slot] = base.speed;
+        best->rate[slot] = base.rate;
+      }
+    }
+  }
+  return evaluated;
+}
+
+void StoreBest(const IntervalRules& r, const Layer& src, int tp, const TargetBest& best,
+               Layer* dst) {
+  const int t0 = dst->poses.first[tp];
+  const int t1 = dst->poses.first[tp + 1];
+  for (int n = t0; n < t1; ++n) {
+    const int slot = n - t0;
+    const int s = best.src[slot];
+    dst->pred[n] = s;
+    if (s < 0) {
+      dst->best[n] = kUnreachable;
+      continue;
+    }
+    dst->best[n] = best.cost[slot] + dst->node_cost[n];
+    for (int j = 0; j < kern::kArmDof; ++j) {
+      dst->qd[j][n] = (dst->q[j][n] - src.q[j][s]) / r.dt;
+    }
+    dst->base_speed[n] = best.speed[slot];
+    dst->base_rate[n] = best.rate[slot];
+  }
+}
+
+bool PairAllowed(const IntervalRules& r, const NodeChecks& checks, const Layer& src, int sp,
+                 const Layer& dst, int tp, BaseMotionKind kind) {
+  if (!r.forbidden_path || kind == BaseMotionKind::kStay) return true;
+  return !checks.PathForbidden(src.poses.x[sp], src.poses.y[sp], src.poses.h[sp],
+                               dst.poses.x[tp], dst.poses.y[tp], dst.poses.h[tp]);
+}
+
+// Evaluates every source pose against target pose tp with EvaluateMove (off-lattice poses,
+// dense stencil, reference).
+std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeChecks& checks,
+                           const Layer& dst, int tp, TargetBest* best) {
+  std::int64_t evaluated = 0;
+  for (int sp = 0; sp < src.poses.size(); ++sp) {
+    const BaseMove mv = EvaluateMove(r.base, src.poses.x[sp], src.poses.y[sp], src.poses.h[sp],
+                                     dst.poses.x[tp], dst.poses.y[tp], dst.poses.h[tp], r.dt);
+    if (!mv.admissible) continue;
+    if (!PairAllowed(r, checks, src, sp, dst, tp, mv.kind)) continue;
+    const PairBase pb{mv.snv, mv.path_length / r.dt, mv.dh / r.dt, mv.kind};
+    evaluated += RelaxPosePair(r, src, sp, dst, tp, pb, best);
+  }
+  return evaluated;
+}
+
+}  // namespace
+
+RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Lattice& lattice,
+                 const Layer& src, const PoseGrid& src_grid, const NodeChecks& checks,
+                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch,
+                 Layer* dst) {
+  (void)lattice;
+  const int n_tp = dst->poses.size();
+  scratch->pose_transitions.assign(static_cast<std::size_t>(n_tp), 0);
+  bool src_off_lattice = false;
+  for (const LatticePose& p : src.poses.lattice) src_off_lattice = src_off_lattice || p.m < 0;
+
+  exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int /*slot*/) {
+    if (stop.StopRequested()) return;
+    TargetBest best;
+    for (int tp = b; tp < e; ++tp) {
+      best.Reset();
+      std::int64_t evaluated = 0;
+      const LatticePose& t = dst->poses.lattice[tp];
+      if (stencil.dense || src_off_lattice || t.m < 0) {
+        evaluated = RelaxAllPoses(rules, src, checks, *dst, tp, &best);
+      } else {
+        for (const StencilEntry& en : stencil.into[t.m]) {
+          const std::int32_t sp = src_grid.Find(t.k - en.dk, t.l - en.dl, en.m_src);
+          if (sp < 0) continue;
+          if (!PairAllowed(rules, checks, src, sp, *dst, tp, en.kind)) continue;
+          const PairBase pb{en.snv, en.speed, en.rate, en.kind};
+          evaluated += RelaxPosePair(rules, src, sp, *dst, tp, pb, &best);
+        }
+      }
+      StoreBest(rules, src, tp, best, dst);
+      scratch->pose_transitions[tp] = evaluated;
+    }
+  });
+  RelaxStats st;
+  for (std::int64_t v : scratch->pose_transitions) st.transitions += v;
+  return st;
+}
+
+RelaxStats RelaxReference(const IntervalRules& rules, const Layer& src, const NodeChecks& checks,
+                          Layer* dst) {
+  RelaxStats st;
+  TargetBest best;
+  for (int tp = 0; tp < dst->poses.size(); ++tp) {
+    best.Reset();
+    st.transitions += RelaxAllPoses(rules, src, checks, *dst, tp, &best);
+    StoreBest(rules, src, tp, best, dst);
+  }
+  return st;
+}
+
+}  // namespace owb

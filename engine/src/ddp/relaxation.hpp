@@ -1,0 +1,55 @@
+// The relaxation i-1 → i of the DP (paper eq. dp_optimization_problem; problem.md §4 items
+// 6–9 and §5): for every target node the best admissible source node among the lattice poses
+// the stencil allows, with the transition cost (1-σ)·q̇ᵀq̇·Δt_i = (1-σ)·|Δq|²/Δt_i. Pull
+// formulation: each target pose is owned by one task, so the result is bit-identical for any
+// number of threads; ties go to the lowest source node index.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include "ddp/layer.hpp"
+#include "ddp/node_checks.hpp"
+#include "parallel/executor.hpp"
+#include "parallel/stop_token.hpp"
+
+namespace owb {
+
+/// What the relaxation of one interval needs beyond the two layers.
+struct IntervalRules {
+  double dt = 1.0;      ///< Δt_i, s
+  double dt_bar = 1.0;  ///< (Δt_i + Δt_{i-1})/2, s (acceleration)
+  double sigma = 0.95;
+  bool velocity = true;
+  bool acceleration = false;       ///< arm acceleration limits apply to this interval
+  bool base_acceleration = false;  ///< base acceleration limits apply to this interval
+  bool forbidden_path = true;      ///< check the base path between the poses
+  std::array<double, 7> v_lim{};   ///< |Δq_j| ≤ v_lim_j (already multiplied by Δt and rounded up)
+  std::array<double, 7> a_max{};   ///< rad/s²
+  double base_a_max = 0.0;         ///< m/s²
+  double base_alpha_max = 0.0;     ///< rad/s²
+  BaseRules base;                  ///< for off-lattice poses and the dense stencil
+};
+
+struct RelaxStats {
+  std::int64_t transitions = 0;  ///< (source node, target node) pairs evaluated
+};
+
+/// Per-target-pose scratch (transition counts), sized by the caller before the loops.
+struct RelaxScratch {
+  std::vector<std::int64_t> pose_transitions;
+};
+
+/// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
+RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Lattice& lattice,
+                 const Layer& src, const PoseGrid& src_grid, const NodeChecks& checks,
+                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch,
+                 Layer* dst);
+
+/// The serial reference of Relax: every source node against every target node with
+/// EvaluateMove, no stencil, no grid (tests compare the two).
+RelaxStats RelaxReference(const IntervalRules& rules, const Layer& src, const NodeChecks& checks,
+                          Layer* dst);
+
+}  // namespace owb
