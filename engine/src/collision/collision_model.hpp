@@ -37,6 +37,7 @@
 #include <span>
 #include <vector>
 
+#include "collision/narrow_phase.hpp"
 #include "kernels/arm_kinematics.hpp"
 #include "kernels/distance.hpp"
 #include "problem/problem.hpp"
@@ -76,6 +77,7 @@ struct PairDistance {
 struct CollisionCounters {
   std::int64_t narrow_phase_calls = 0;      ///< exact shape-pair distance/intersection calls
   std::int64_t broad_phase_rejections = 0;  ///< pairs rejected by bounding volumes alone
+  std::int64_t fcl_calls = 0;  ///< narrow-phase calls that went to FCL (meshes, box/cylinder pairs)
 };
 
 class CollisionModel;
@@ -88,11 +90,9 @@ class CollisionData {
 
  private:
   friend class CollisionModel;
-  std::vector<int> candidates_;      // obstacle indices from the broad phase (capacity fixed)
-  std::vector<int> stack_;           // BVH traversal stack (capacity fixed)
-  std::vector<kern::Capsule> arm_;   // arm bodies placed (per call)
-  std::vector<Eigen::Vector3d> lo_;  // per-body AABB (per call)
-  std::vector<Eigen::Vector3d> hi_;
+  std::vector<int> candidates_;               // obstacles from the broad phase (sized once)
+  std::vector<int> stack_;                    // BVH traversal stack (sized once)
+  std::vector<collision_detail::Shape> arm_;  // arm bodies placed by the last call
 };
 
 struct CollisionModelImpl;  // FCL objects, private to collision/*.cpp
@@ -155,49 +155,45 @@ class CollisionModel {
   friend class CollisionData;
   friend struct CollisionModelImpl;
 
-  /// A robot body as geometry: arm bodies by skeleton point indices, rover bodies in B.
+  /// A robot body: arm bodies by skeleton point indices, rover bodies as shapes in B.
   struct BodyGeom {
-    ShapeKind shape = ShapeKind::kSphere;
     bool arm = true;
     bool vs_ground = false;
     bool is_tool = false;
     int from = 0;
     int to = 0;
+    bool cylinder = false;  // arm body spanned as a cylinder instead of a capsule
     double radius = 0.0;
-    kern::Box box_B;       // rover boxes
-    kern::Cylinder cyl_B;  // rover cylinders
-    kern::Capsule cap_B;   // rover spheres/capsules
+    collision_detail::Shape shape_B;  // rover bodies
   };
-  /// An obstacle in W with its AABB; mesh obstacles are FCL convex hulls (impl_).
-  struct ObstacleGeom {
-    ObstacleShape shape = ObstacleShape::kSphere;
-    kern::Box box;
-    kern::Cylinder cyl;
-    kern::Capsule cap;
+  /// Flat AABB tree over the obstacles (a leaf holds one obstacle).
+  struct BvhNode {
     Eigen::Vector3d lo = Eigen::Vector3d::Zero();
     Eigen::Vector3d hi = Eigen::Vector3d::Zero();
-    int mesh = -1;  // index of the FCL convex in impl_
-  };
-  /// Flat AABB tree over the obstacles (leaves hold one obstacle).
-  struct BvhNode {
-    Eigen::Vector3d lo;
-    Eigen::Vector3d hi;
-    int left = -1;  // child indices, or -1 for a leaf
+    int left = -1;  // child indices, -1 for a leaf
     int right = -1;
     int obstacle = -1;
   };
 
-  void BuildBvh();
-  /// Obstacles whose AABB overlaps [lo, hi]; into data->candidates_; returns the count.
-  int QueryObstacles(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+  int BuildBvh(std::vector<int>* ids, int begin, int end);
+  /// Obstacles whose AABB is within `grow` of [lo, hi], into data->candidates_; the count.
+  int QueryObstacles(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double grow,
                      CollisionData* data) const;
   void PlaceArm(const ArmPoints& p, CollisionData* data) const;
+  void Distances(std::span<const CollisionPair> pairs, const Eigen::Isometry3d& X_WB,
+                 const ArmPoints& p_W, double cutoff, CollisionData* data,
+                 std::span<PairDistance> out) const;
+  [[nodiscard]] collision_detail::Shape ArmShape(int body, const ArmPoints& p) const;
+  [[nodiscard]] collision_detail::Shape RoverShapeW(int body, const Eigen::Isometry3d& X_WB) const;
+  [[nodiscard]] collision_detail::Shape BodyShapeW(int body, const Eigen::Isometry3d& X_WB,
+                                                   const ArmPoints& p_W) const;
 
   std::vector<BodyGeom> bodies_;
-  std::vector<int> arm_bodies_;
+  std::vector<int> arm_bodies_;  // body indices of the arm bodies
+  std::vector<int> arm_slot_;    // per body: index into arm_bodies_, or -1
   std::vector<int> rover_bodies_;
   std::vector<std::pair<int, int>> self_pairs_;
-  std::vector<ObstacleGeom> obstacles_;
+  std::vector<collision_detail::Shape> obstacles_;
   std::vector<BvhNode> bvh_;
   std::vector<CollisionPair> pairs_;
   std::unique_ptr<CollisionModelImpl> impl_;

@@ -92,8 +92,6 @@ class ForbiddenMap {
   [[nodiscard]] bool PointInGrids(double x, double y) const;
   [[nodiscard]] bool ArcForbidden(const BasePath& path) const;
   [[nodiscard]] bool SweepForbidden(const BasePath& path, const Envelope& envelope) const;
-  [[nodiscard]] bool CurveCellsForbidden(const Grid& g, const Eigen::Vector2d& c, double radius,
-                                         double a0, double a1) const;
 
   std::vector<Polygon> polygons_;
   std::vector<Grid> grids_;
