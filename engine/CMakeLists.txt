@@ -14,6 +14,14 @@ add_library(owb_engine STATIC
   src/ddp/relaxation.cpp
   src/ddp/node_checks.cpp
   src/ddp/ddp_solver.cpp
+  src/check/check_geometry.cpp
+  src/check/check_planar.cpp
+  src/check/check_sampling.cpp
+  src/check/check_cost.cpp
+  src/check/check_motion.cpp
+  src/check/check_collision.cpp
+  src/check/check_plan.cpp
+  src/check/checker.cpp
 )
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb)

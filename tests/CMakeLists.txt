@@ -17,3 +17,8 @@ owb_add_test(kinematics_test LABELS unit SOURCES
   kernels/arm_ik_test.cpp
   kernels/urdf_chain.cpp
 )
+
+owb_add_test(checker_test LABELS unit SOURCES
+  check/check_geometry_test.cpp
+  check/checker_test.cpp
+)

@@ -1,0 +1,57 @@
+// How the checker reads a trajectory between its samples (docs/checker.md, "Sampling"):
+// linear in q between consecutive samples (the heading along the wrapped difference; the DDP
+// trajectory's continuous form of problem.md §5); when the trajectory carries qd, the arm
+// joints use the cubic Hermite interpolant of (q, qd), which reproduces the smoother's
+// piecewise-cubic spline exactly because every waypoint time (knot) is a sample time. Base
+// coordinates stay linear between samples: qd is the outgoing value at a velocity jump
+// (problem.md §7), which a Hermite interpolant would misread at the end of each interval.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "problem/problem.hpp"
+#include "problem/result.hpp"
+#include "robot/robot_kinematics.hpp"
+
+namespace owb::check {
+
+/// Empty when `traj` is well formed for `problem` (sizes, finite values, strictly increasing
+/// times covering the task's [t_0, t_{N-1}], joint names); otherwise what is wrong.
+std::string ValidateTrajectory(const Problem& problem, const Trajectory& traj);
+
+/// The continuous trajectory the checker judges. The Trajectory must outlive it.
+class Interpolant {
+ public:
+  explicit Interpolant(const Trajectory& traj);
+
+  /// q(t) and q̇(t) of the interpolant (t clamped to the sampled range).
+  void Evaluate(double t, Q* q, Q* qd) const;
+  [[nodiscard]] bool HermiteArm() const { return hermite_; }
+
+ private:
+  const Trajectory& traj_;
+  bool hermite_ = false;
+};
+
+/// One dense sample: its time and the waypoint interval it lies in (i: in (t_{i-1}, t_i],
+/// i = 0 for t_0 itself); `waypoint` ≥ 0 when t is a waypoint time.
+struct DenseSample {
+  double t = 0.0;
+  int interval = 0;
+  int waypoint = -1;
+};
+
+/// The dense sampling: every sample time of `traj` in [t_0, t_{N-1}], every waypoint time and
+/// samples_per_interval uniform points per waypoint interval, sorted, duplicates (1e-12 s)
+/// merged.
+std::vector<DenseSample> DenseTimes(const Problem& problem, const Trajectory& traj,
+                                    int samples_per_interval);
+
+/// The sample grid of the discrete checks (rolling, secant velocities): the waypoint times
+/// when `waypoints_only`, else the trajectory's samples in [t_0, t_{N-1}] and the waypoint
+/// times.
+std::vector<DenseSample> GridTimes(const Problem& problem, const Trajectory& traj,
+                                   bool waypoints_only);
+
+}  // namespace owb::check
