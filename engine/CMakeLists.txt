@@ -14,6 +14,14 @@ add_library(owb_engine STATIC
   src/ddp/relaxation.cpp
   src/ddp/node_checks.cpp
   src/ddp/ddp_solver.cpp
+  src/planner/linear_sampling.cpp
+  src/planner/planner.cpp
+  src/io/stl_reader.cpp
+  src/collision/collision_model.cpp
+  src/collision/collision_distances.cpp
+  src/collision/narrow_phase.cpp
+  src/forbidden/forbidden_map.cpp
+  src/forbidden/planar.cpp
   src/check/check_geometry.cpp
   src/check/check_planar.cpp
   src/check/check_sampling.cpp
@@ -24,4 +32,4 @@ add_library(owb_engine STATIC
   src/check/checker.cpp
 )
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb)
+target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl)

@@ -22,3 +22,7 @@ owb_add_test(checker_test LABELS unit SOURCES
   check/check_geometry_test.cpp
   check/checker_test.cpp
 )
+
+owb_add_test(ddp_test LABELS unit SOURCES
+  ddp/ddp_optimality_test.cpp
+)
