@@ -30,6 +30,15 @@ add_library(owb_engine STATIC
   src/check/check_collision.cpp
   src/check/check_plan.cpp
   src/check/checker.cpp
+  src/smoothing/bspline.cpp
+  src/smoothing/base_path.cpp
+  src/smoothing/smoothing_nlp.cpp
+  src/smoothing/smoothing_eval.cpp
+  src/smoothing/smoothing_geometry.cpp
+  src/smoothing/smoothing_hessian.cpp
+  src/smoothing/smoothing_ipopt.cpp
+  src/smoothing/smoothing_validate.cpp
+  src/smoothing/smoothing.cpp
 )
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl)
+target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl PkgConfig::IPOPT)

@@ -26,3 +26,9 @@ owb_add_test(checker_test LABELS unit SOURCES
 owb_add_test(ddp_test LABELS unit SOURCES
   ddp/ddp_optimality_test.cpp
 )
+
+owb_add_test(smoothing_test LABELS unit SOURCES
+  smoothing/bspline_test.cpp
+  smoothing/smoothing_derivatives_test.cpp
+  smoothing/smoothing_test.cpp
+)

@@ -1,0 +1,235 @@
+// SmoothTrajectory: the optimal interpolation stage of problem.md §6 end to end. Builds the NLP
+// from the DDP seed, selects the geometry rows near contact on the seed, solves with Ipopt,
+// validates the solution on a denser sampling, adds the geometry rows the validation asks for
+// and re-solves (warm) when needed, and returns the trajectory sampled for the result file
+// (problem.md §7) — success only when converged, valid and no more expensive than the seed.
+#include "smoothing/smoothing.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <tuple>
+
+#include "collision/collision_model.hpp"
+#include "cost/trajectory_cost.hpp"
+#include "forbidden/forbidden_map.hpp"
+#include "smoothing/smoothing_ipopt.hpp"
+#include "smoothing/smoothing_nlp.hpp"
+#include "smoothing/smoothing_validate.hpp"
+
+namespace owb {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr int kMaxRounds = 4;                  // solve rounds adding geometry rows
+constexpr double kCollisionActivation = 0.15;  // m beyond the margin: rows from the seed
+constexpr double kForbiddenActivation = 0.5;   // m
+
+/// Geometry rows near contact on the trajectory x of `nlp` (the seed spline at first).
+void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vector<double>& x,
+                SmoothingGeometry* g) {
+  const int n = nlp.WaypointCount();
+  const int s_count = nlp.SamplesPerInterval();
+  const auto& wps = problem.task.waypoints;
+  std::unique_ptr<CollisionData> data;
+  std::vector<PairDistance> dist;
+  if (g->collision != nullptr) {
+    data = std::make_unique<CollisionData>(*g->collision);
+    dist.resize(g->collision->Pairs().size());
+  }
+  const std::vector<Eigen::Vector2d> footprint = FootprintPoints(problem);
+  const double margin = problem.planner.collision_margin;
+  for (int i = 1; i < n; ++i) {
+    for (int k = 0; k <= s_count; ++k) {
+      const double t =
+          k == s_count ? wps[i].t : wps[i - 1].t + (wps[i].t - wps[i - 1].t) * k / s_count;
+      Q q;
+      nlp.Sample(x.data(), i, t, &q, nullptr, nullptr);
+      if (g->collision != nullptr) {
+        RobotPoints pts;
+        RobotForward(problem.robot, q, &pts);
+        g->collision->SignedDistances(pts.X_WB, pts.p_W, margin + kCollisionActivation, data.get(),
+                                      dist);
+        for (std::size_t p = 0; p < dist.size(); ++p) {
+          if (dist[p].distance < margin + kCollisionActivation) {
+            g->collision_rows.push_back({i, k, static_cast<int>(p)});
+          }
+        }
+      }
+      if (g->forbidden != nullptr) {
+        const double c = std::cos(q[2]);
+        const double sn = std::sin(q[2]);
+        for (std::size_t f = 0; f < footprint.size(); ++f) {
+          const Eigen::Vector2d& b = footprint[f];
+          const double d = g->forbidden->SignedDistance(q[0] + c * b.x() - sn * b.y(),
+                                                        q[1] + sn * b.x() + c * b.y(), nullptr);
+          if (d < kForbiddenActivation) g->forbidden_rows.push_back({i, k, static_cast<int>(f)});
+        }
+      }
+    }
+  }
+}
+
+void Merge(std::vector<GeometryRowSpec>* rows, const std::vector<GeometryRowSpec>& more) {
+  std::set<std::tuple<int, int, int>> all;
+  for (const auto& r : *rows) all.emplace(r.interval, r.sample, r.index);
+  for (const auto& r : more) all.emplace(r.interval, r.sample, r.index);
+  rows->clear();
+  for (const auto& [i, k, p] : all) rows->push_back({i, k, p});
+}
+
+/// Uniform grid at rate_hz from t_0, together with every waypoint time (problem.md §7).
+Trajectory SampleTrajectory(const Problem& problem, const SmoothingNlp& nlp,
+                            const std::vector<double>& x) {
+  const auto& wps = problem.task.waypoints;
+  const int n = static_cast<int>(wps.size());
+  const double t0 = wps.front().t;
+  const double t1 = wps.back().t;
+  const double rate = problem.planner.output_rate_hz > 0.0 ? problem.planner.output_rate_hz : 10.0;
+  // (time, interval): waypoints take their outgoing interval, the last one its incoming one.
+  std::vector<std::pair<double, int>> samples;
+  for (int i = 0; i < n; ++i) samples.emplace_back(wps[i].t, i < n - 1 ? i + 1 : n - 1);
+  for (long k = 1;; ++k) {
+    const double t = t0 + static_cast<double>(k) / rate;
+    if (t >= t1 - 1e-9) break;
+    samples.emplace_back(t, nlp.Spline().IntervalOf(t));
+  }
+  std::sort(samples.begin(), samples.end());
+  std::vector<std::pair<double, int>> unique;
+  for (const auto& s : samples) {
+    if (!unique.empty() && s.first - unique.back().first <= 1e-9) {
+      // A grid time on a waypoint: the waypoint sample (outgoing interval) stands.
+      if (std::abs(s.first - unique.back().first) <= 1e-9) continue;
+    }
+    unique.push_back(s);
+  }
+  Trajectory tr;
+  tr.joint_names.assign(problem.robot.joint_names.begin(), problem.robot.joint_names.end());
+  for (const auto& [t, interval] : unique) {
+    Q q, qd, qdd;
+    nlp.Sample(x.data(), interval, t, &q, &qd, &qdd);
+    tr.t.push_back(t);
+    tr.q.push_back(q);
+    tr.qd.push_back(qd);
+    tr.qdd.push_back(qdd);
+  }
+  return tr;
+}
+
+}  // namespace
+
+SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
+                                  const SmoothingControls& controls) {
+  const Clock::time_point start = Clock::now();
+  SmoothingOutcome out;
+  const auto finish = [&]() -> SmoothingOutcome {
+    out.stats.time_total_s = std::chrono::duration<double>(Clock::now() - start).count();
+    out.stats.time_per_iteration_s =
+        out.stats.iterations > 0 ? out.stats.time_solver_s / out.stats.iterations : 0.0;
+    return std::move(out);
+  };
+  const int n = static_cast<int>(problem.task.waypoints.size());
+  if (n < 2 || static_cast<int>(seed.trajectory.q.size()) != n) {
+    out.smoothed.solver = {"Invalid_Problem_Definition", 0,
+                           "smoothing needs at least 2 waypoints and one seed q per waypoint"};
+    return finish();
+  }
+  out.seed_cost = LinearContinuousCost(problem, seed.trajectory);
+
+  const ConstraintSwitches& sw = problem.planner.constraints;
+  std::unique_ptr<CollisionModel> collision;
+  if (sw.self_collision || sw.environment_collision || sw.shadow) {
+    collision =
+        std::make_unique<CollisionModel>(problem.robot, problem.environment, problem.planner);
+  }
+  std::unique_ptr<ForbiddenMap> forbidden;
+  const ForbiddenAreas& fa = problem.environment.forbidden;
+  if (sw.forbidden_areas && (!fa.polygons.empty() || !fa.grids.empty())) {
+    forbidden = std::make_unique<ForbiddenMap>(fa);
+  }
+
+  SmoothingGeometry geometry;
+  geometry.collision = collision.get();
+  geometry.forbidden = forbidden.get();
+  std::vector<double> x;
+  {
+    const SmoothingNlp plain(problem, seed);
+    x = plain.StartPoint();
+    SelectRows(problem, plain, x, &geometry);
+  }
+
+  IpoptRunOptions opt;
+  opt.max_iter = problem.planner.smoothing.ipopt.max_iter;
+  opt.tol = problem.planner.smoothing.ipopt.tol;
+  opt.deadline = start + std::chrono::duration_cast<Clock::duration>(
+                             std::chrono::duration<double>(std::max(0.0, controls.time_limit_s)));
+  opt.cancel = controls.cancel;
+  opt.progress = controls.progress;
+  opt.hessian = controls.hessian;
+  opt.print_level = controls.print_level;
+
+  std::unique_ptr<SmoothingNlp> nlp;
+  IpoptRun run;
+  ValidationReport report;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    nlp = std::make_unique<SmoothingNlp>(problem, seed, geometry);
+    nlp->SetThreads(controls.threads);
+    const std::vector<double> warm = round == 0 ? nlp->StartPoint() : x;
+    run = RunIpopt(*nlp, warm, opt);
+    out.stats.iterations += run.iterations;
+    out.stats.time_solver_s += run.time_solver_s;
+    out.stats.time_evaluations_s += run.time_evaluations_s;
+    out.stats.evaluations += run.evaluations;
+    out.stats.variables = nlp->VariableCount();
+    out.stats.constraints = nlp->ConstraintCount();
+    out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
+    if (!run.returned_point || !run.converged) break;
+    x = run.x;
+    report = ValidateSmoothed(problem, *nlp, x, geometry);
+    const bool more_rows = !report.missing_collision.empty() || !report.missing_forbidden.empty();
+    const bool fix_shadow = report.shadow_failed && !geometry.fix_last;
+    if (report.violations.empty() || (!more_rows && !fix_shadow)) break;
+    Merge(&geometry.collision_rows, report.missing_collision);
+    Merge(&geometry.forbidden_rows, report.missing_forbidden);
+    if (fix_shadow) geometry.fix_last = true;
+  }
+
+  out.cancelled = run.cancelled;
+  out.time_limit = run.time_limit;
+  out.smoothed.solver.status = run.status;
+  out.smoothed.solver.iterations = out.stats.iterations;
+  if (!run.returned_point) {
+    out.smoothed.solver.message = run.message.empty() ? "Ipopt returned no point" : run.message;
+    return finish();
+  }
+  if (!run.converged) {
+    out.smoothed.solver.message = run.message;
+    x = run.x;
+    report = ValidateSmoothed(problem, *nlp, x, geometry);
+  }
+  out.violations = report.violations;
+  out.smoothed.trajectory = SampleTrajectory(problem, *nlp, x);
+  out.smoothed.cost_continuous = nlp->CostParts(x.data());
+  if (!run.converged) return finish();
+  if (!out.violations.empty()) {
+    const Violation& v = out.violations.front();
+    out.smoothed.solver.message = "smoothed trajectory fails validation: " + v.constraint + " (" +
+                                  v.detail + ", " + std::to_string(v.value) + " vs " +
+                                  std::to_string(v.limit) + ")";
+    return finish();
+  }
+  if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {
+    out.smoothed.solver.message = "smoothed trajectory costs more than the DDP seed (" +
+                                  std::to_string(out.smoothed.cost_continuous.total) + " > " +
+                                  std::to_string(out.seed_cost.total) + ")";
+    return finish();
+  }
+  out.success = true;
+  return finish();
+}
+
+}  // namespace owb

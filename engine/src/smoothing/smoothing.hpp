@@ -1,0 +1,63 @@
+// The optimal interpolation stage of problem.md §6 (paper §II-B): from the DDP solution to a
+// smooth trajectory (base piecewise linear or on arcs, arm a clamped cubic B-spline) that meets
+// every task waypoint exactly, keeps every §4 constraint on a dense sampling and minimises the
+// continuous cost of §5. Solved by Ipopt; this header does not expose Ipopt.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "problem/problem.hpp"
+#include "problem/result.hpp"
+
+namespace owb {
+
+/// Hessian of the Lagrangian given to Ipopt.
+enum class SmoothingHessian : std::uint8_t {
+  kLimitedMemory,     ///< Ipopt's L-BFGS (default: cheapest per iteration, robust)
+  kFiniteDifference,  ///< exact-gradient finite differences, column groups by colouring
+};
+
+/// Run-time controls of one smoothing solve (not part of the scenario).
+struct SmoothingControls {
+  double time_limit_s = 60.0;                 ///< s, wall clock; honoured within 100 ms
+  const std::atomic<bool>* cancel = nullptr;  ///< set to true from any thread to cancel
+  /// Called once per Ipopt iteration from the calling thread with the fraction of the
+  /// iteration budget used, in [0, 1]; return false to cancel.
+  std::function<bool(double fraction)> progress;
+  int threads = 1;  ///< evaluation threads (1: serial; results are identical for any count)
+  SmoothingHessian hessian = SmoothingHessian::kLimitedMemory;
+  int print_level = 0;  ///< Ipopt's print_level (0: silent)
+};
+
+struct SmoothingStats {
+  int iterations = 0;
+  double time_total_s = 0.0;          ///< s, the whole stage
+  double time_solver_s = 0.0;         ///< s, inside IpoptApplication::OptimizeTNLP
+  double time_evaluations_s = 0.0;    ///< s, in f, ∇f, g, ∇g (and the FD Hessian)
+  double time_per_iteration_s = 0.0;  ///< s, time_solver_s / iterations
+  int evaluations = 0;                ///< calls of f, ∇f, g, ∇g
+  int variables = 0;
+  int constraints = 0;
+  int jacobian_nonzeros = 0;
+};
+
+struct SmoothingOutcome {
+  /// True only when Ipopt converged, the solution passed this stage's own dense validation, and
+  /// it costs no more than the seed (the DDP trajectory's continuous cost).
+  bool success = false;
+  bool cancelled = false;             ///< stopped by the cancel flag or the progress callback
+  bool time_limit = false;            ///< stopped by the time limit
+  SmoothedResult smoothed;            ///< the trajectory (filled whenever Ipopt returned a point)
+  Cost seed_cost;                     ///< continuous cost of the DDP seed (linear interpolation)
+  std::vector<Violation> violations;  ///< what the dense validation found (empty on success)
+  SmoothingStats stats;
+};
+
+/// Smooths the DDP solution `seed` (one q per waypoint, unwrapped or not, with its base_motion
+/// kinds). Never throws for infeasibility or limits: they are in the outcome.
+SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
+                                  const SmoothingControls& controls = {});
+
+}  // namespace owb

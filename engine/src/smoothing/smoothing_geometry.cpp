@@ -1,0 +1,178 @@
+// Geometry rows of the smoothing NLP (problem.md §4 items 2–4 on the dense samples of §6):
+// signed distances of the selected collision pairs ≥ collision_margin, and the forbidden-set
+// signed distance of the footprint points ≥ kForbiddenClearance. Derivatives follow the
+// contract of collision/collision_model.hpp: ∂d/∂(witness point) = ∓n, chained through the
+// Jacobians of the arm's skeleton points (computed here from the compact-form joint axes) and
+// the rigid motion of rover bodies with the base.
+#include <algorithm>
+#include <cmath>
+
+#include "collision/collision_model.hpp"
+#include "forbidden/forbidden_map.hpp"
+#include "smoothing/smoothing_nlp.hpp"
+#include "smoothing/smoothing_nlp_detail.hpp"
+
+namespace owb {
+
+using namespace smoothing_detail;  // NOLINT(google-build-using-namespace)
+
+namespace {
+
+using PointJacobian = Eigen::Matrix<double, 3, kDof>;
+
+/// Jacobians in W of the skeleton points (index = ArmPoint) with respect to q.
+void SkeletonJacobians(const RobotModel& robot, const Q& q, const RobotPoints& pts,
+                       std::array<PointJacobian, kArmPointCount>* out) {
+  const kern::ArmQ qa = {q[3], q[4], q[5], q[6], q[7], q[8], q[9]};
+  std::array<Eigen::Matrix3d, kern::kArmDof> frames;
+  kern::CompactFrames(qa, &frames);
+  const Eigen::Matrix3d R_WM = pts.X_WB.linear() * robot.X_BM.linear();
+  // Joint axes and a point on each axis, in W: Rz Ry Rz Ry(-) Rz Ry Rz (robot.md).
+  static const std::array<Eigen::Vector3d, kern::kArmDof> kLocal = {
+      Eigen::Vector3d::UnitZ(),  Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+      -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
+      Eigen::Vector3d::UnitZ()};
+  const auto P = [&](ArmPoint a) { return pts.p_W[static_cast<int>(a)]; };
+  const std::array<Eigen::Vector3d, kern::kArmDof> origin = {
+      P(ArmPoint::kShoulder), P(ArmPoint::kShoulder), P(ArmPoint::kShoulder), P(ArmPoint::kElbow),
+      P(ArmPoint::kElbow),    P(ArmPoint::kWrist),    P(ArmPoint::kWrist)};
+  std::array<Eigen::Vector3d, kern::kArmDof> axis;
+  for (int j = 0; j < kern::kArmDof; ++j) {
+    axis[j] = R_WM * (j == 0 ? kLocal[0] : Eigen::Vector3d(frames[j - 1] * kLocal[j]));
+  }
+  // The last joint that moves each point: mount and shoulder none, elbow 3, wrist 5, F/TCP 7.
+  constexpr std::array<int, kArmPointCount> kLastJoint = {0, 0, 3, 5, 7, 7};
+  const Eigen::Vector3d p_WB = pts.X_WB.translation();
+  for (int k = 0; k < kArmPointCount; ++k) {
+    PointJacobian& J = (*out)[k];
+    J.setZero();
+    J(0, 0) = 1.0;
+    J(1, 1) = 1.0;
+    J.col(2) = Eigen::Vector3d::UnitZ().cross(pts.p_W[k] - p_WB);
+    for (int j = 0; j < kLastJoint[k]; ++j) J.col(3 + j) = axis[j].cross(pts.p_W[k] - origin[j]);
+  }
+}
+
+/// Adds to dq the derivative of the distance through body `index` (sign -1 for A, +1 for B).
+void BodyTerms(const RobotModel& robot, int index, double sign, double s,
+               const Eigen::Vector3d& witness, const Eigen::Vector3d& n, const RobotPoints& pts,
+               const std::array<PointJacobian, kArmPointCount>& J,
+               Eigen::Matrix<double, 1, kDof>* dq) {
+  const Body& body = robot.bodies[index];
+  if (body.attachment == Attachment::kArm) {
+    if (body.shape == ShapeKind::kSphere) {
+      *dq += sign * n.transpose() * J[static_cast<int>(body.from)];
+    } else {
+      *dq += sign * (1.0 - s) * n.transpose() * J[static_cast<int>(body.from)];
+      *dq += sign * s * n.transpose() * J[static_cast<int>(body.to)];
+    }
+    return;
+  }
+  const Eigen::Vector3d r = witness - pts.X_WB.translation();
+  (*dq)[0] += sign * n.x();
+  (*dq)[1] += sign * n.y();
+  (*dq)[2] += sign * Eigen::Vector3d::UnitZ().cross(r).dot(n);
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> FootprintPoints(const Problem& problem) {
+  if (problem.planner.footprint == Footprint::kPoint) return {Eigen::Vector2d::Zero()};
+  const Envelope& e = problem.robot.envelope;
+  const std::array<Eigen::Vector2d, 4> corner = {
+      Eigen::Vector2d(e.x_min, e.y_min), Eigen::Vector2d(e.x_max, e.y_min),
+      Eigen::Vector2d(e.x_max, e.y_max), Eigen::Vector2d(e.x_min, e.y_max)};
+  std::vector<Eigen::Vector2d> out;
+  for (int c = 0; c < 4; ++c) {
+    const Eigen::Vector2d a = corner[c];
+    const Eigen::Vector2d b = corner[(c + 1) % 4];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.1)));
+    for (int k = 0; k < n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  return out;
+}
+
+void SmoothingNlp::ResizeGeometryScratch() {
+  collision_data_.clear();
+  if (geometry_.collision == nullptr) return;
+  for (int k = 0; k < executor_->threads(); ++k) {
+    collision_data_.push_back(std::make_unique<CollisionData>(*geometry_.collision));
+  }
+}
+
+void SmoothingNlp::AddGeometryRows(RowKind kind, const std::vector<GeometryRowSpec>& rows,
+                                   double lo) {
+  std::size_t k = 0;
+  while (k < rows.size()) {
+    std::size_t e = k;
+    while (e < rows.size() && rows[e].interval == rows[k].interval &&
+           rows[e].sample == rows[k].sample) {
+      ++e;
+    }
+    Block& b = blocks_[AddBlock(kind, rows[k].interval, static_cast<int>(e - k),
+                                kind == RowKind::kForbidden, lo, kInfinity)];
+    b.aux0 = static_cast<int>(k);
+    b.s = static_cast<double>(rows[k].sample) / samples_;
+    k = e;
+  }
+}
+
+void SmoothingNlp::BuildGeometryBlocks() {
+  footprint_ = FootprintPoints(problem_);
+  if (geometry_.collision != nullptr) {
+    const double margin = problem_.planner.collision_margin;
+    AddGeometryRows(RowKind::kCollision, geometry_.collision_rows, margin + kGeometrySafety);
+  }
+  if (geometry_.forbidden != nullptr) {
+    AddGeometryRows(RowKind::kForbidden, geometry_.forbidden_rows,
+                    kForbiddenClearance + kGeometrySafety);
+  }
+}
+
+void SmoothingNlp::EvalCollision(const Block& b, const double* x, double* g, double* jac,
+                                 int slot) const {
+  const PointEval p = EvaluatePoint(x, b.interval, b.s);
+  RobotPoints pts;
+  RobotForward(problem_.robot, p.q, &pts);
+  std::array<PointJacobian, kArmPointCount> J;
+  if (jac != nullptr) SkeletonJacobians(problem_.robot, p.q, pts, &J);
+  CollisionData* data = collision_data_[static_cast<std::size_t>(slot)].get();
+  const auto& pairs = geometry_.collision->Pairs();
+  for (int r = 0; r < b.rows; ++r) {
+    const int pair = geometry_.collision_rows[b.aux0 + r].index;
+    PairDistance d;
+    geometry_.collision->PairSignedDistance(pair, pts.X_WB, pts.p_W, data, &d);
+    g[r] = d.distance;
+    if (jac == nullptr) continue;
+    Eigen::Matrix<double, 1, kDof> dq = Eigen::Matrix<double, 1, kDof>::Zero();
+    const CollisionPair& cp = pairs[pair];
+    BodyTerms(problem_.robot, cp.a, -1.0, d.s_a, d.p_a_W, d.normal_W, pts, J, &dq);
+    if (cp.kind == PairKind::kSelf) {
+      BodyTerms(problem_.robot, cp.b, 1.0, d.s_b, d.p_b_W, d.normal_W, pts, J, &dq);
+    }
+    ChainQ(p, dq.data(), jac + r * kIntervalVars);
+  }
+}
+
+void SmoothingNlp::EvalForbidden(const Block& b, const double* x, double* g, double* jac) const {
+  double z[6];
+  IntervalBase(x, b.interval, z);
+  const double dt = spline_.Times()[b.interval] - spline_.Times()[b.interval - 1];
+  const BaseSample base = EvaluateBase(motion_, z, b.s, dt);
+  const double c = std::cos(base.q[2]);
+  const double sn = std::sin(base.q[2]);
+  for (int r = 0; r < b.rows; ++r) {
+    const Eigen::Vector2d& f = footprint_[geometry_.forbidden_rows[b.aux0 + r].index];
+    const Eigen::Vector2d p(base.q[0] + c * f.x() - sn * f.y(), base.q[1] + sn * f.x() + c * f.y());
+    Eigen::Vector2d grad;
+    g[r] = geometry_.forbidden->SignedDistance(p.x(), p.y(), &grad);
+    if (jac == nullptr) continue;
+    // p moves with (x, y) and turns about the base origin with h.
+    const Eigen::Vector3d dq(
+        grad.x(), grad.y(),
+        grad.x() * (-sn * f.x() - c * f.y()) + grad.y() * (c * f.x() - sn * f.y()));
+    for (int v = 0; v < kBaseVars; ++v) jac[r * kBaseVars + v] = dq.transpose() * base.dq_dz.col(v);
+  }
+}
+
+}  // namespace owb

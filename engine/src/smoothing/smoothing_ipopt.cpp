@@ -1,0 +1,250 @@
+// Ipopt 3.11 driver of the smoothing NLP (problem.md §6): the TNLP adapter, the options
+// (limited-memory Hessian by default, MUMPS, tight constraint violation for the waypoint
+// equalities) and the time limit / cancellation, which the intermediate callback turns into
+// User_Requested_Stop within one iteration.
+#include "smoothing/smoothing_ipopt.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <array>
+#include <exception>
+#include <optional>
+
+#include "smoothing/smoothing_hessian.hpp"
+
+namespace owb {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Ipopt::Index;
+using Ipopt::Number;
+
+double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+class SmoothingTnlp final : public Ipopt::TNLP {
+ public:
+  SmoothingTnlp(const SmoothingNlp& nlp, const std::vector<double>& start,
+                const IpoptRunOptions& options, IpoptRun* run)
+      : nlp_(nlp), start_(start), options_(options), run_(run) {
+    if (options.hessian == SmoothingHessian::kFiniteDifference) hessian_.emplace(nlp);
+  }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = nlp_.VariableCount();
+    m = nlp_.ConstraintCount();
+    nnz_jac_g = nlp_.JacobianNonzeros();
+    nnz_h_lag = hessian_ ? hessian_->Nonzeros() : 0;
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index /*n*/, Number* x_l, Number* x_u, Index /*m*/, Number* g_l,
+                       Number* g_u) override {
+    nlp_.Bounds(x_l, x_u, g_l, g_u);
+    return true;
+  }
+
+  bool get_starting_point(Index /*n*/, bool init_x, Number* x, bool /*init_z*/, Number* /*z_L*/,
+                          Number* /*z_U*/, Index /*m*/, bool /*init_lambda*/,
+                          Number* /*lambda*/) override {
+    if (init_x) std::copy(start_.begin(), start_.end(), x);
+    return true;
+  }
+
+  bool eval_f(Index /*n*/, const Number* x, bool /*new_x*/, Number& obj_value) override {
+    const Timer t(run_);
+    obj_value = nlp_.Objective(x);
+    return true;
+  }
+
+  bool eval_grad_f(Index /*n*/, const Number* x, bool /*new_x*/, Number* grad_f) override {
+    const Timer t(run_);
+    nlp_.ObjectiveGradient(x, grad_f);
+    return true;
+  }
+
+  bool eval_g(Index /*n*/, const Number* x, bool /*new_x*/, Index /*m*/, Number* g) override {
+    const Timer t(run_);
+    nlp_.Constraints(x, g);
+    return true;
+  }
+
+  bool eval_jac_g(Index /*n*/, const Number* x, bool /*new_x*/, Index /*m*/, Index /*nele_jac*/,
+                  Index* iRow, Index* jCol, Number* values) override {
+    const Timer t(run_);
+    if (values == nullptr) {
+      nlp_.JacobianStructure(iRow, jCol);
+    } else {
+      nlp_.JacobianValues(x, values);
+    }
+    return true;
+  }
+
+  bool eval_h(Index /*n*/, const Number* x, bool /*new_x*/, Number obj_factor, Index /*m*/,
+              const Number* lambda, bool /*new_lambda*/, Index /*nele_hess*/, Index* iRow,
+              Index* jCol, Number* values) override {
+    if (!hessian_) return false;
+    const Timer t(run_);
+    if (values == nullptr) {
+      hessian_->Structure(iRow, jCol);
+    } else {
+      hessian_->Values(x, obj_factor, lambda, values);
+    }
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn /*status*/, Index n, const Number* x,
+                         const Number* /*z_L*/, const Number* /*z_U*/, Index /*m*/,
+                         const Number* /*g*/, const Number* /*lambda*/, Number /*obj_value*/,
+                         const Ipopt::IpoptData* /*ip_data*/,
+                         Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
+    run_->x.assign(x, x + n);
+    run_->returned_point = true;
+  }
+
+  bool intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Index iter, Number /*obj_value*/,
+                             Number /*inf_pr*/, Number /*inf_du*/, Number /*mu*/, Number /*d_norm*/,
+                             Number /*regularization_size*/, Number /*alpha_du*/,
+                             Number /*alpha_pr*/, Index /*ls_trials*/,
+                             const Ipopt::IpoptData* /*ip_data*/,
+                             Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
+    run_->iterations = iter;
+    if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed)) {
+      run_->cancelled = true;
+      return false;
+    }
+    if (Clock::now() >= options_.deadline) {
+      run_->time_limit = true;
+      return false;
+    }
+    if (options_.progress) {
+      const double f = std::min(1.0, static_cast<double>(iter) / std::max(1, options_.max_iter));
+      if (!options_.progress(f)) {
+        run_->cancelled = true;
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  struct Timer {
+    explicit Timer(IpoptRun* run) : run_(run), start_(Clock::now()) {}
+    ~Timer() {
+      run_->time_evaluations_s += Seconds(Clock::now() - start_);
+      ++run_->evaluations;
+    }
+    Timer(const Timer&) = delete;
+    Timer& operator=(const Timer&) = delete;
+    IpoptRun* run_;
+    Clock::time_point start_;
+  };
+
+  const SmoothingNlp& nlp_;
+  const std::vector<double>& start_;
+  const IpoptRunOptions& options_;
+  IpoptRun* run_;
+  std::optional<FdHessian> hessian_;
+};
+
+}  // namespace
+
+const char* IpoptStatusName(int status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates:
+      return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop:
+      return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found:
+      return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed:
+      return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option:
+      return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected:
+      return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception:
+      return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory:
+      return "Insufficient_Memory";
+    default:
+      return "Internal_Error";
+  }
+}
+
+IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
+                  const IpoptRunOptions& options) {
+  IpoptRun run;
+  const Clock::time_point t0 = Clock::now();
+  try {
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    Ipopt::OptionsList& o = *app->Options();
+    o.SetIntegerValue("print_level", options.print_level);
+    o.SetStringValue("sb", "yes");
+    o.SetIntegerValue("max_iter", options.max_iter);
+    o.SetNumericValue("tol", options.tol);
+    o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
+    o.SetNumericValue("acceptable_constr_viol_tol", options.constr_viol_tol);
+    o.SetStringValue("linear_solver", "mumps");
+    // Ipopt relaxes every bound by 1e-8 by default; our limits already sit kLimitSafety inside
+    // the spec's, and a relaxation that large would carry a solution over them.
+    o.SetNumericValue("bound_relax_factor", 1e-10);
+    o.SetStringValue("mu_strategy", "adaptive");
+    o.SetStringValue("hessian_approximation", options.hessian == SmoothingHessian::kLimitedMemory
+                                                  ? "limited-memory"
+                                                  : "exact");
+    // A CPU-time backstop beside the wall-clock deadline checked every iteration.
+    const double remaining = Seconds(options.deadline - t0);
+    if (remaining < 1e6) o.SetNumericValue("max_cpu_time", std::max(1e-3, 2.0 * remaining));
+    Ipopt::ApplicationReturnStatus status = app->Initialize();
+    if (status == Ipopt::Solve_Succeeded) {
+      Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new SmoothingTnlp(nlp, start, options, &run);
+      status = app->OptimizeTNLP(tnlp);
+      if (Ipopt::IsValid(app->Statistics())) run.iterations = app->Statistics()->IterationCount();
+    }
+    run.status = IpoptStatusName(status);
+    run.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    if (run.time_limit) {
+      run.message = "smoothing stopped by the time limit";
+    } else if (run.cancelled) {
+      run.message = "smoothing cancelled";
+    } else if (!run.converged) {
+      run.message = std::string("Ipopt did not converge: ") + run.status;
+    }
+  } catch (const std::exception& e) {
+    run.status = "NonIpopt_Exception_Thrown";
+    run.message = std::string("Ipopt raised an exception: ") + e.what();
+  } catch (...) {
+    run.status = "Unrecoverable_Exception";
+    run.message = "Ipopt raised an unknown exception";
+  }
+  run.time_solver_s = Seconds(Clock::now() - t0);
+  return run;
+}
+
+}  // namespace owb

@@ -1,0 +1,49 @@
+// One Ipopt solve of the smoothing NLP (problem.md §6): options, time limit and cancellation
+// through the intermediate callback, timing of the evaluations. Ipopt stays inside
+// smoothing_ipopt.cpp.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "smoothing/smoothing.hpp"
+#include "smoothing/smoothing_nlp.hpp"
+
+namespace owb {
+
+struct IpoptRunOptions {
+  int max_iter = 500;
+  double tol = 1e-8;
+  double constr_viol_tol = 1e-9;  ///< unscaled; the waypoint equalities need 1e-6
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  const std::atomic<bool>* cancel = nullptr;
+  std::function<bool(double)> progress;
+  SmoothingHessian hessian = SmoothingHessian::kLimitedMemory;
+  int print_level = 0;
+};
+
+struct IpoptRun {
+  bool returned_point = false;  ///< x holds Ipopt's last iterate
+  bool converged = false;       ///< Solve_Succeeded or Solved_To_Acceptable_Level
+  bool cancelled = false;
+  bool time_limit = false;
+  std::string status;   ///< ApplicationReturnStatus name
+  std::string message;  ///< a sentence for the result
+  std::vector<double> x;
+  int iterations = 0;
+  double time_solver_s = 0.0;
+  double time_evaluations_s = 0.0;
+  int evaluations = 0;
+};
+
+/// Solves `nlp` from `start` (size nlp.VariableCount()). Never throws.
+IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
+                  const IpoptRunOptions& options);
+
+/// Name of an Ipopt ApplicationReturnStatus value (e.g. 0 → "Solve_Succeeded").
+const char* IpoptStatusName(int status);
+
+}  // namespace owb

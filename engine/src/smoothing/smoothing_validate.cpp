@@ -1,0 +1,239 @@
+// Dense validation of a smoothed trajectory (problem.md §4, §6). Shares the trajectory
+// evaluation (SmoothingNlp::Sample) and the kinematics, but none of the NLP's row code: every
+// quantity is recomputed from q(t), q̇(t), q̈(t) and the base variables.
+#include "smoothing/smoothing_validate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "collision/collision_model.hpp"
+#include "forbidden/forbidden_map.hpp"
+
+namespace owb {
+
+namespace {
+
+bool Meets(double v, double limit) { return v <= limit * (1.0 + 1e-9) + 1e-12; }
+
+/// Activation distance beyond the margin within which a found pair becomes an NLP row.
+constexpr double kNearContact = 0.05;  // m
+
+class Collector {
+ public:
+  explicit Collector(ValidationReport* r) : r_(r) {}
+  void Add(const char* constraint, double t, double value, double limit, std::string detail) {
+    // One violation per (constraint, detail) is enough to say what broke; keep the worst.
+    const std::string key = std::string(constraint) + "/" + detail;
+    for (Violation& v : r_->violations) {
+      if (v.constraint + "/" + v.detail == key) {
+        if (std::abs(value) > std::abs(v.value)) {
+          v.value = value;
+          v.t = t;
+        }
+        return;
+      }
+    }
+    r_->violations.push_back({constraint, t, value, limit, std::move(detail)});
+  }
+
+ private:
+  ValidationReport* r_;
+};
+
+}  // namespace
+
+ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nlp,
+                                  const std::vector<double>& xv,
+                                  const SmoothingGeometry& geometry) {
+  ValidationReport report;
+  Collector out(&report);
+  const double* x = xv.data();
+  const PlannerSettings& ps = problem.planner;
+  const RobotModel& robot = problem.robot;
+  const auto& wps = problem.task.waypoints;
+  const int n = static_cast<int>(wps.size());
+  const int s_nlp = nlp.SamplesPerInterval();
+  // The NLP's dense sampling (problem.md §6: samples_per_interval): the convex-hull bounds make
+  // joint positions, velocities and accelerations hold for all t; the geometry and the TCP
+  // tolerance are required on these samples.
+  const int s_dense = s_nlp;
+  const BaseMotion motion = ps.base_motion;
+
+  // Task: pose and q3 at the waypoint times.
+  for (int i = 0; i < n; ++i) {
+    Q q;
+    nlp.Sample(x, std::max(1, i), wps[i].t, &q, nullptr, nullptr);
+    const Eigen::Isometry3d X = TcpPose(robot, q);
+    const double dp = (X.translation() - wps[i].p).norm();
+    const double da =
+        Eigen::AngleAxisd(wps[i].quat.normalized().toRotationMatrix().transpose() * X.linear())
+            .angle();
+    const std::string w = "waypoint " + std::to_string(i);
+    if (!(dp <= kWaypointTolerance))
+      out.Add("tcp_waypoint_position", wps[i].t, dp, kWaypointTolerance, w);
+    if (!(da <= kWaypointTolerance))
+      out.Add("tcp_waypoint_orientation", wps[i].t, da, kWaypointTolerance, w);
+    const double dq3 = std::abs(q[5] - wps[i].q3);
+    if (!(dq3 <= kWaypointTolerance)) out.Add("q3", wps[i].t, dq3, kWaypointTolerance, w);
+  }
+
+  std::unique_ptr<CollisionData> cdata;
+  std::vector<PairDistance> dist;
+  if (geometry.collision != nullptr) {
+    cdata = std::make_unique<CollisionData>(*geometry.collision);
+    dist.resize(geometry.collision->Pairs().size());
+  }
+  const std::vector<Eigen::Vector2d> footprint = FootprintPoints(problem);
+  std::set<std::tuple<int, int, int>> have_c, have_f, add_c, add_f;
+  for (const GeometryRowSpec& r : geometry.collision_rows)
+    have_c.emplace(r.interval, r.sample, r.index);
+  for (const GeometryRowSpec& r : geometry.forbidden_rows)
+    have_f.emplace(r.interval, r.sample, r.index);
+  const double margin = ps.collision_margin;
+
+  for (int i = 1; i < n; ++i) {
+    const double t0 = wps[i - 1].t;
+    const double dt = wps[i].t - t0;
+    for (int k = 0; k <= s_dense; ++k) {
+      const double s = static_cast<double>(k) / s_dense;
+      const double t = k == s_dense ? wps[i].t : t0 + s * dt;
+      Q q, qd, qdd;
+      nlp.Sample(x, i, t, &q, &qd, &qdd);
+      for (int a = 0; a < 7; ++a) {
+        const ArmJointLimits& l = robot.joints[a];
+        const std::string j = robot.joint_names[3 + a];
+        if (ps.constraints.joint_limits) {
+          const double m = ps.joint_limit_margin;
+          if (!Meets(q[3 + a], l.q_max - m)) out.Add("joint_position", t, q[3 + a], l.q_max - m, j);
+          if (!Meets(-q[3 + a], -(l.q_min + m)))
+            out.Add("joint_position", t, q[3 + a], l.q_min + m, j);
+        }
+        if (ps.constraints.velocity && !Meets(std::abs(qd[3 + a]), l.v_max)) {
+          out.Add("joint_velocity", t, qd[3 + a], l.v_max, j);
+        }
+        if (ps.constraints.acceleration && !Meets(std::abs(qdd[3 + a]), l.a_max)) {
+          out.Add("joint_acceleration", t, qdd[3 + a], l.a_max, j);
+        }
+      }
+      if (ps.smoothing.tcp_tolerance > 0.0 && k > 0 && k < s_dense) {
+        const Eigen::Vector3d p_task = (1.0 - s) * wps[i - 1].p + s * wps[i].p;
+        const double e = (TcpPose(robot, q).translation() - p_task).norm();
+        if (!Meets(e, ps.smoothing.tcp_tolerance)) {
+          out.Add("tcp_tolerance", t, e, ps.smoothing.tcp_tolerance,
+                  "interval " + std::to_string(i));
+        }
+      }
+      if (geometry.collision != nullptr) {
+        RobotPoints pts;
+        RobotForward(robot, q, &pts);
+        geometry.collision->SignedDistances(pts.X_WB, pts.p_W, margin + kNearContact, cdata.get(),
+                                            dist);
+        const auto& pairs = geometry.collision->Pairs();
+        for (std::size_t p = 0; p < dist.size(); ++p) {
+          const double d = dist[p].distance;
+          const int pi = static_cast<int>(p);
+          if (d < margin * (1.0 - 1e-9) - 1e-12) {
+            std::string detail = robot.bodies[pairs[p].a].name + " vs ";
+            if (pairs[p].kind == PairKind::kSelf)
+              detail += robot.bodies[pairs[p].b].name;
+            else if (pairs[p].kind == PairKind::kGround)
+              detail += "ground";
+            else
+              detail += problem.environment.obstacles[pairs[p].b].id;
+            out.Add(pairs[p].kind == PairKind::kSelf ? "self_collision" : "environment_collision",
+                    t, d, margin, detail);
+          }
+          if (d < margin + kNearContact) {
+            if (!have_c.count({i, k, pi})) add_c.emplace(i, k, pi);
+          }
+        }
+      }
+      if (geometry.forbidden != nullptr) {
+        const double c = std::cos(q[2]);
+        const double sn = std::sin(q[2]);
+        for (std::size_t f = 0; f < footprint.size(); ++f) {
+          const Eigen::Vector2d& b = footprint[f];
+          const double d = geometry.forbidden->SignedDistance(
+              q[0] + c * b.x() - sn * b.y(), q[1] + sn * b.x() + c * b.y(), nullptr);
+          if (d < kForbiddenClearance + kNearContact) {
+            if (!have_f.count({i, k, static_cast<int>(f)}))
+              add_f.emplace(i, k, static_cast<int>(f));
+          }
+        }
+      }
+    }
+    // Base, per interval: the base path is exact between waypoints (linear or arc).
+    double z[6];
+    nlp.IntervalBase(x, i, z);
+    const std::string iv = "interval " + std::to_string(i);
+    const double dh = z[5] - z[2];
+    const double chord = std::hypot(z[3] - z[0], z[4] - z[1]);
+    if (ps.constraints.base_limits) {
+      const double len = std::sqrt(PathLengthSquared(motion, z, nullptr));
+      if (!Meets(len / dt, robot.base.v_max))
+        out.Add("base_speed", wps[i].t, len / dt, robot.base.v_max, iv);
+      if (!Meets(std::abs(dh) / dt, robot.base.omega_max))
+        out.Add("base_turn_rate", wps[i].t, dh / dt, robot.base.omega_max, iv);
+    }
+    const BaseMotionKind kind = nlp.IntervalKind(i);
+    const bool moves = motion == BaseMotion::kArc || kind == BaseMotionKind::kTranslate;
+    if (motion == BaseMotion::kTurnInPlace) {
+      if ((kind == BaseMotionKind::kRotate || kind == BaseMotionKind::kStay) &&
+          chord > kWaypointTolerance) {
+        out.Add("base_motion_kind", wps[i].t, chord, kWaypointTolerance, iv + " moves in a turn");
+      }
+      if ((kind == BaseMotionKind::kTranslate || kind == BaseMotionKind::kStay) &&
+          std::abs(dh) > kWaypointTolerance) {
+        out.Add("base_motion_kind", wps[i].t, dh, kWaypointTolerance,
+                iv + " turns in a translation");
+      }
+    }
+    if (moves && ps.constraints.rolling) {
+      const double e = LateralDisplacement(motion, z, nullptr);
+      if (!(std::abs(e) <= kWaypointTolerance))
+        out.Add("rolling", wps[i].t, e, kWaypointTolerance, iv);
+      if (!ps.allow_reverse && LongitudinalDisplacement(motion, z, nullptr) < -kWaypointTolerance) {
+        out.Add("rolling_reverse", wps[i].t, LongitudinalDisplacement(motion, z, nullptr), 0.0, iv);
+      }
+    }
+    if (geometry.forbidden != nullptr) {
+      const BasePath path{{z[0], z[1], z[2]}, {z[3], z[4], z[5]}, motion};
+      if (geometry.forbidden->PathForbidden(path, ps.footprint, robot.envelope)) {
+        out.Add("forbidden_area", wps[i].t, 0.0, 0.0, iv);
+      }
+    }
+  }
+  if (problem.task.start_base || problem.task.goal_base) {
+    const std::vector<double>& x0 = nlp.StartPoint();
+    for (int i : {0, n - 1}) {
+      if ((i == 0 && !problem.task.start_base) || (i == n - 1 && !problem.task.goal_base)) continue;
+      for (int r = 0; r < 3; ++r) {
+        const double d = std::abs(x[3 * i + r] - x0[3 * i + r]);
+        if (d > 1e-9)
+          out.Add(i == 0 ? "start_base" : "goal_base", wps[i].t, d, 1e-9, robot.joint_names[r]);
+      }
+    }
+  }
+  if (ps.base_acceleration) {
+    out.Add("base_acceleration", wps[0].t, 0.0, 0.0,
+            "not enforced by the smoothing stage (piecewise-linear base)");
+  }
+  if (geometry.collision != nullptr && geometry.collision->ShadowActive()) {
+    Q q;
+    nlp.Sample(x, n - 1, wps[n - 1].t, &q, nullptr, nullptr);
+    RobotPoints pts;
+    RobotForward(robot, q, &pts);
+    if (!geometry.collision->ArmShadowFree(pts.p_W, cdata.get()) ||
+        !geometry.collision->RoverShadowFree(pts.X_WB, cdata.get())) {
+      report.shadow_failed = true;
+      out.Add("shadow", wps[n - 1].t, 0.0, 0.0, "the robot shades the target at the last waypoint");
+    }
+  }
+  for (const auto& [i, k, p] : add_c) report.missing_collision.push_back({i, k, p});
+  for (const auto& [i, k, p] : add_f) report.missing_forbidden.push_back({i, k, p});
+  return report;
+}
+
+}  // namespace owb

@@ -1,0 +1,32 @@
+// The smoothing stage's own verdict on its solution (problem.md §6: never report a
+// constraint-breaking trajectory as a success): every §4 constraint and the task on the dense
+// sampling of §6 (samples_per_interval), with the limit rule of problem.md
+// (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
+#pragma once
+
+#include <vector>
+
+#include "problem/problem.hpp"
+#include "problem/result.hpp"
+#include "smoothing/smoothing_nlp.hpp"
+
+namespace owb {
+
+/// The waypoint equalities must hold to this (m for positions, rad for angles).
+inline constexpr double kWaypointTolerance = 1e-6;
+
+struct ValidationReport {
+  std::vector<Violation> violations;
+  /// Geometry rows the NLP lacked where the validation found a violation or near-contact
+  /// (to be added for a new solve round), sorted by (interval, sample).
+  std::vector<GeometryRowSpec> missing_collision;
+  std::vector<GeometryRowSpec> missing_forbidden;
+  bool shadow_failed = false;  ///< the last waypoint's configuration casts a shadow
+};
+
+/// Checks the trajectory x of `nlp`. `geometry` names the collision model and forbidden map
+/// (either may be null when the constraint is off or absent) and the rows the NLP had.
+ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nlp,
+                                  const std::vector<double>& x, const SmoothingGeometry& geometry);
+
+}  // namespace owb

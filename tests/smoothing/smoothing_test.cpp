@@ -1,0 +1,173 @@
+// The optimal interpolation stage end to end (problem.md §6): convergence on a straight-line
+// task from a hand-made feasible seed, the waypoints met to 1e-6, cost no higher than the seed,
+// a perturbed seed, both base models, the time limit, cancellation, determinism over threads,
+// the output sampling of §7, and an honest failure when the solution breaks a limit.
+#include "smoothing/smoothing.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "cost/trajectory_cost.hpp"
+#include "smoothing/smoothing_nlp.hpp"
+#include "smoothing/smoothing_validate.hpp"
+#include "smoothing_fixture.hpp"
+
+namespace owb {
+namespace {
+
+/// TCP error at every waypoint time of the output trajectory.
+void ExpectWaypointsMet(const Problem& p, const Trajectory& tr) {
+  for (const Waypoint& w : p.task.waypoints) {
+    const auto it =
+        std::find_if(tr.t.begin(), tr.t.end(), [&](double t) { return std::abs(t - w.t) < 1e-12; });
+    ASSERT_NE(it, tr.t.end()) << "waypoint time " << w.t << " not sampled";
+    const Q& q = tr.q[static_cast<std::size_t>(it - tr.t.begin())];
+    const Eigen::Isometry3d X = TcpPose(p.robot, q);
+    EXPECT_LE((X.translation() - w.p).norm(), 1e-6);
+    EXPECT_LE(Eigen::AngleAxisd(w.quat.toRotationMatrix().transpose() * X.linear()).angle(), 1e-6);
+    EXPECT_NEAR(q[5], w.q3, 1e-6);
+  }
+}
+
+TEST(Smoothing, StraightLineFromAFeasibleSeed) {
+  const Problem p = test::LineProblem(8);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
+  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  std::printf("N=8: %d iterations, %.4f s total, %.4f s solver, %.4f s in evaluations, %d rows\n",
+              out.stats.iterations, out.stats.time_total_s, out.stats.time_solver_s,
+              out.stats.time_evaluations_s, out.stats.constraints);
+  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  EXPECT_EQ(out.smoothed.solver.status, "Solve_Succeeded");
+  EXPECT_TRUE(out.violations.empty());
+  ExpectWaypointsMet(p, out.smoothed.trajectory);
+  const Cost seed_cost = LinearContinuousCost(p, seed.trajectory);
+  EXPECT_NEAR(out.seed_cost.total, seed_cost.total, 1e-12);
+  EXPECT_LE(out.smoothed.cost_continuous.total, seed_cost.total);
+  EXPECT_GT(out.stats.iterations, 0);
+  EXPECT_GT(out.stats.time_evaluations_s, 0.0);
+
+  // Output sampling (problem.md §7): grid at 10 Hz ∪ waypoint times, rest to rest.
+  const Trajectory& tr = out.smoothed.trajectory;
+  EXPECT_EQ(tr.t.size(), 71u);  // 7 s at 10 Hz, both ends included
+  EXPECT_EQ(tr.joint_names.size(), 10u);
+  for (int a = 3; a < 10; ++a) {
+    EXPECT_NEAR(tr.qd.front()[a], 0.0, 1e-9);
+    EXPECT_NEAR(tr.qd.back()[a], 0.0, 1e-9);
+  }
+  for (std::size_t k = 1; k < tr.t.size(); ++k) EXPECT_GT(tr.t[k], tr.t[k - 1]);
+}
+
+TEST(Smoothing, PerturbedFeasibleSeedCostsNoMore) {
+  const Problem p = test::LineProblem(10);
+  std::vector<BasePose2> bases = test::LineBases(10);
+  for (int i = 1; i < 10; ++i) bases[i].x += 0.03 * std::sin(1.3 * i);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, bases, &seed));
+  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  ExpectWaypointsMet(p, out.smoothed.trajectory);
+  EXPECT_LE(out.smoothed.cost_continuous.total, LinearContinuousCost(p, seed.trajectory).total);
+  // Both terms of the paper's result fall here too: the base no longer jerks back and forth.
+  EXPECT_LT(out.smoothed.cost_continuous.snv, out.seed_cost.snv);
+}
+
+TEST(Smoothing, ArcModel) {
+  Problem p = test::LineProblem(8);
+  p.planner.base_motion = BaseMotion::kArc;
+  p.planner.allow_reverse = false;
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
+  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  ExpectWaypointsMet(p, out.smoothed.trajectory);
+  EXPECT_LE(out.smoothed.cost_continuous.total, out.seed_cost.total);
+}
+
+TEST(Smoothing, TimeLimitIsHonoured) {
+  const Problem p = test::LineProblem(40);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(40), &seed));
+  SmoothingControls c;
+  c.time_limit_s = 0.02;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SmoothingOutcome out = SmoothTrajectory(p, seed, c);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(out.success);
+  EXPECT_TRUE(out.time_limit);
+  EXPECT_EQ(out.smoothed.solver.status, "User_Requested_Stop");
+  EXPECT_LT(wall, c.time_limit_s + 0.1);
+}
+
+TEST(Smoothing, CancelFlagAndProgressCallback) {
+  const Problem p = test::LineProblem(6);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(6), &seed));
+  std::atomic<bool> cancel{true};
+  SmoothingControls c;
+  c.cancel = &cancel;
+  SmoothingOutcome out = SmoothTrajectory(p, seed, c);
+  EXPECT_FALSE(out.success);
+  EXPECT_TRUE(out.cancelled);
+
+  SmoothingControls c2;
+  int calls = 0;
+  c2.progress = [&](double f) {
+    EXPECT_GE(f, 0.0);
+    EXPECT_LE(f, 1.0);
+    return ++calls < 3;
+  };
+  out = SmoothTrajectory(p, seed, c2);
+  EXPECT_FALSE(out.success);
+  EXPECT_TRUE(out.cancelled);
+  EXPECT_EQ(calls, 3);
+}
+
+TEST(Smoothing, SameResultForOneAndTwoThreads) {
+  const Problem p = test::LineProblem(8);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
+  SmoothingControls c1;
+  SmoothingControls c2;
+  c2.threads = 2;
+  const SmoothingOutcome a = SmoothTrajectory(p, seed, c1);
+  const SmoothingOutcome b = SmoothTrajectory(p, seed, c2);
+  ASSERT_EQ(a.smoothed.trajectory.q.size(), b.smoothed.trajectory.q.size());
+  EXPECT_EQ(a.smoothed.cost_continuous.total, b.smoothed.cost_continuous.total);
+  EXPECT_EQ(a.stats.iterations, b.stats.iterations);
+  for (std::size_t k = 0; k < a.smoothed.trajectory.q.size(); ++k) {
+    EXPECT_EQ(a.smoothed.trajectory.q[k], b.smoothed.trajectory.q[k]);
+  }
+}
+
+TEST(Smoothing, ValidationCatchesABrokenLimit) {
+  // A trajectory that breaks a joint velocity limit must be reported, whatever its origin.
+  const Problem p = test::LineProblem(5);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(5), &seed));
+  const SmoothingNlp nlp(p, seed);
+  std::vector<double> x = nlp.StartPoint();
+  x[nlp.ControlIndex(3, 0)] += 4.0;  // a1 swings by far more than 85°/s allows
+  const ValidationReport r = ValidateSmoothed(p, nlp, x, {});
+  bool velocity = false;
+  for (const Violation& v : r.violations) velocity = velocity || v.constraint == "joint_velocity";
+  EXPECT_TRUE(velocity);
+  EXPECT_FALSE(r.violations.empty());
+}
+
+TEST(Smoothing, InvalidSeedIsAnOutcomeNotAnException) {
+  const Problem p = test::LineProblem(4);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(4), &seed));
+  seed.trajectory.q.pop_back();
+  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  EXPECT_FALSE(out.success);
+  EXPECT_EQ(out.smoothed.solver.status, "Invalid_Problem_Definition");
+}
+
+}  // namespace
+}  // namespace owb
