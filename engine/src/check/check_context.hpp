@@ -33,7 +33,7 @@ class TableRow {
            std::string unit, bool upper, RowStatus mode);
   TableRow(const TableRow&) = delete;
   TableRow& operator=(const TableRow&) = delete;
-  ~TableRow();  ///< appends the row to the report
+  ~TableRow();  ///< writes the row into its slot of the report
 
   /// One evaluation against the row's sense; a NaN limit (information rows) ranks by value.
   void Add(double value, double limit, double t, std::string_view where) {
@@ -44,6 +44,7 @@ class TableRow {
 
  private:
   CheckReport* report_;
+  std::size_t slot_;  ///< the row's place in the table: the order of construction
   int cap_;
   RowStatus mode_;
   bool default_upper_;

@@ -251,7 +251,7 @@ void CheckRolling(const Sampled& s, CheckReport* report) {
     for (std::size_t k = 0; k < moves.size(); ++k) {
       if (std::abs(moves[k].dh) <= kStill) continue;
       mixed.Add(moves[k].dist, kStill, s.grid[k].t,
-                "translates while turning, interval " + std::to_string(s.grid[k + 1].interval));
+                "turning in interval " + std::to_string(s.grid[k + 1].interval));
     }
   }
 }

@@ -51,9 +51,11 @@ namespace check {
 TableRow::TableRow(CheckReport* report, const CheckOptions& options, std::string constraint,
                    std::string unit, bool upper, RowStatus mode)
     : report_(report),
+      slot_(report->rows.size()),
       cap_(options.max_violations_per_constraint),
       mode_(mode),
       default_upper_(upper) {
+  report_->rows.emplace_back();
   row_.constraint = std::move(constraint);
   row_.unit = std::move(unit);
   row_.upper = upper;
@@ -67,7 +69,7 @@ TableRow::~TableRow() {
   } else {
     row_.status = mode_;
   }
-  report_->rows.push_back(std::move(row_));
+  report_->rows[slot_] = std::move(row_);
 }
 
 void TableRow::Add(double value, double limit, double t, std::string_view where, bool upper) {
@@ -165,16 +167,18 @@ std::string FormatCheckReport(const CheckReport& report, std::string_view title)
                 static_cast<long long>(report.dense_samples), report.verdict.verdict.c_str());
   out += buf;
   if (!report.input_error.empty()) return out + "  bad trajectory: " + report.input_error + "\n";
-  std::snprintf(buf, sizeof buf, "  %-28s %-5s %16s %2s %-14s %10s  %-8s %s\n", "constraint",
-                "state", "worst", "", "limit", "t [s]", "count", "where");
+  std::snprintf(buf, sizeof buf, "  %-26s %-5s %16s %2s %-14s %-7s %9s %-11s %s\n", "constraint",
+                "state", "worst", "", "limit", "unit", "t [s]", "violations", "where");
   out += buf;
   for (const CheckRow& r : report.rows) {
-    char count[32];
+    char count[48];
     std::snprintf(count, sizeof count, "%lld/%lld", static_cast<long long>(r.violations),
                   static_cast<long long>(r.evaluations));
-    std::snprintf(buf, sizeof buf, "  %-28s %-5s %16.9g %2s %-14.9g %10.4f  %-8s %s %s\n",
+    char limit[32] = "-";
+    if (!std::isnan(r.limit)) std::snprintf(limit, sizeof limit, "%.9g", r.limit);
+    std::snprintf(buf, sizeof buf, "  %-26s %-5s %16.9g %2s %-14s %-7s %9.4f %-11s %s\n",
                   r.constraint.c_str(), RowStatusName(r.status), r.worst,
-                  r.upper ? "<=" : ">=", r.limit, r.t, count, r.unit.c_str(), r.where.c_str());
+                  r.upper ? "<=" : ">=", limit, r.unit.c_str(), r.t, count, r.where.c_str());
     out += buf;
   }
   const auto cost_line = [&](const char* name, const Cost& c) {
