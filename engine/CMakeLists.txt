@@ -16,6 +16,14 @@ add_library(owb_engine STATIC
   src/ddp/ddp_solver.cpp
   src/planner/linear_sampling.cpp
   src/planner/planner.cpp
+  src/io/json_input.cpp
+  src/io/scenario_reader.cpp
+  src/io/robot_overrides.cpp
+  src/io/environment_reader.cpp
+  src/io/occupancy_map.cpp
+  src/io/mesh_file.cpp
+  src/io/result_writer.cpp
+  src/io/result_reader.cpp
   src/io/stl_reader.cpp
   src/collision/collision_model.cpp
   src/collision/collision_distances.cpp
@@ -41,4 +49,5 @@ add_library(owb_engine STATIC
   src/smoothing/smoothing.cpp
 )
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl PkgConfig::IPOPT)
+target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl PkgConfig::IPOPT
+  nlohmann_json::nlohmann_json)

@@ -32,3 +32,5 @@ owb_add_test(smoothing_test LABELS unit SOURCES
   smoothing/smoothing_derivatives_test.cpp
   smoothing/smoothing_test.cpp
 )
+
+add_subdirectory(io)

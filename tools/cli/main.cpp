@@ -5,13 +5,17 @@
 #include <cstdio>
 #include <exception>
 
+#include "check_scenario_command.hpp"
 #include "demo_command.hpp"
+#include "plan_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"optiwb: optimal whole-body trajectories for mobile manipulators"};
   app.require_subcommand(1);
   int exit_code = 0;
   owb::cli::AddDemoCommand(app, &exit_code);
+  owb::cli::AddCheckScenarioCommand(app, &exit_code);
+  owb::cli::AddPlanCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
