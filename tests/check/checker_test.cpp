@@ -400,7 +400,31 @@ TEST(Checker, PlanResultComparesWrittenCosts) {
   const CheckReport r = AnalyzeTrajectory(p, result.ddp.trajectory);
   result.ddp.cost = r.discrete_cost;
   result.ddp.cost_continuous = r.continuous_cost;
-  EXPECT_EQ(CheckPlanResult(p, result).verdict.verdict, "pass");
+  // ddp_only: `smoothed` holds the DDP's linear interpolation at 10 Hz, qd the outgoing secant
+  // (problem.md §7); read linearly, its continuous cost is the DDP's.
+  result.has_smoothed = true;
+  Trajectory& lin = result.smoothed.trajectory;
+  lin.joint_names = result.ddp.trajectory.joint_names;
+  const auto& ddp = result.ddp.trajectory;
+  for (int k = 0; k <= 30; ++k) {
+    const double t = 0.1 * k;
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(k / 10), 2);
+    const double u = t - ddp.t[i];
+    Q q;
+    Q qd;
+    for (int j = 0; j < kDof; ++j) {
+      qd[j] = ddp.q[i + 1][j] - ddp.q[i][j];  // Δt = 1 s
+      q[j] = ddp.q[i][j] + u * qd[j];
+    }
+    lin.t.push_back(t);
+    lin.q.push_back(q);
+    lin.qd.push_back(qd);
+  }
+  result.smoothed.cost_continuous = r.continuous_cost;
+  const PlanCheckReport ok = CheckPlanResult(p, result);
+  EXPECT_EQ(ok.verdict.verdict, "pass");
+  EXPECT_EQ(ok.smoothed.kind, TrajectoryKind::kDdp);
+  EXPECT_NEAR(ok.smoothed.continuous_cost.total, r.continuous_cost.total, 1e-14);
   result.ddp.cost.total *= 1.0 + 1e-8;
   const PlanCheckReport bad = CheckPlanResult(p, result);
   EXPECT_EQ(bad.verdict.verdict, "fail");

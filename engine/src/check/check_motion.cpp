@@ -213,14 +213,20 @@ void CheckLimits(const Sampled& s, CheckReport* report) {
     }
   }
   if (!s.traj.qd.empty()) {
-    // q, qd (and qdd) of a piecewise cubic obey Δq = Δt(v0+v1)/2 - Δt²(a1-a0)/12 exactly.
+    // Smoothed: q, qd (and qdd) of a piecewise cubic obey Δq = Δt(v0+v1)/2 - Δt²(a1-a0)/12
+    // exactly. DDP (linear interpolation): qd is the outgoing secant.
     TableRow row(report, s.options, "arm_qd_consistency", "rad/s", true, RowStatus::kInfo);
     for (std::size_t k = 1; k < s.traj.t.size(); ++k) {
       const double dt = s.traj.t[k] - s.traj.t[k - 1];
       for (int j = 3; j < kDof; ++j) {
         const auto jj = static_cast<std::size_t>(j);
-        double pred = 0.5 * dt * (s.traj.qd[k - 1][jj] + s.traj.qd[k][jj]);
-        if (!s.traj.qdd.empty()) pred -= dt * dt * (s.traj.qdd[k][jj] - s.traj.qdd[k - 1][jj]) / 12;
+        double pred = dt * s.traj.qd[k - 1][jj];
+        if (!ddp) {
+          pred = 0.5 * dt * (s.traj.qd[k - 1][jj] + s.traj.qd[k][jj]);
+          if (!s.traj.qdd.empty()) {
+            pred -= dt * dt * (s.traj.qdd[k][jj] - s.traj.qdd[k - 1][jj]) / 12;
+          }
+        }
         row.Add(std::abs(s.traj.q[k][jj] - s.traj.q[k - 1][jj] - pred) / dt, kNaN, s.traj.t[k - 1],
                 JointName(p, j));
       }

@@ -78,7 +78,8 @@ std::string ValidateTrajectory(const Problem& problem, const Trajectory& traj) {
   return "";
 }
 
-Interpolant::Interpolant(const Trajectory& traj) : traj_(traj), hermite_(!traj.qd.empty()) {}
+Interpolant::Interpolant(const Trajectory& traj, bool hermite_arm)
+    : traj_(traj), hermite_(hermite_arm && !traj.qd.empty()) {}
 
 void Interpolant::Evaluate(double t, Q* q, Q* qd) const {
   const std::vector<double>& ts = traj_.t;

@@ -1,6 +1,6 @@
 // How the checker reads a trajectory between its samples (docs/checker.md, "Sampling"):
 // linear in q between consecutive samples (the heading along the wrapped difference; the DDP
-// trajectory's continuous form of problem.md §5); when the trajectory carries qd, the arm
+// trajectory's continuous form of problem.md §5); for a smoothed trajectory (with qd) the arm
 // joints use the cubic Hermite interpolant of (q, qd), which reproduces the smoother's
 // piecewise-cubic spline exactly because every waypoint time (knot) is a sample time. Base
 // coordinates stay linear between samples: qd is the outgoing value at a velocity jump
@@ -23,7 +23,10 @@ std::string ValidateTrajectory(const Problem& problem, const Trajectory& traj);
 /// The continuous trajectory the checker judges. The Trajectory must outlive it.
 class Interpolant {
  public:
-  explicit Interpolant(const Trajectory& traj);
+  /// hermite_arm: the arm joints between samples from the cubic Hermite of (q, qd) (smoothed
+  /// trajectories; needs qd), else linear (DDP trajectories, also when written with qd: a
+  /// linear interpolation's qd jumps at the waypoints).
+  Interpolant(const Trajectory& traj, bool hermite_arm);
 
   /// q(t) and q̇(t) of the interpolant (t clamped to the sampled range).
   void Evaluate(double t, Q* q, Q* qd) const;
