@@ -34,3 +34,7 @@ owb_add_test(smoothing_test LABELS unit SOURCES
 )
 
 add_subdirectory(io)
+
+owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)
+target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:optiwb>")
+add_dependencies(check_cli_test optiwb)

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "check_command.hpp"
 #include "check_scenario_command.hpp"
 #include "demo_command.hpp"
 #include "plan_command.hpp"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   owb::cli::AddDemoCommand(app, &exit_code);
+  owb::cli::AddCheckCommand(app, &exit_code);
   owb::cli::AddCheckScenarioCommand(app, &exit_code);
   owb::cli::AddPlanCommand(app, &exit_code);
   try {
