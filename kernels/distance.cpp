@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace owb::kern {
 namespace {
@@ -116,7 +117,8 @@ double InsideValue(const V3& x, const V3& h) {
 }
 
 /// Minimum of the inside value over [s_in, s_out] (the segment inside the box).
-double MinInside(const V3& a, const V3& d, const V3& h, double s_in, double s_out, double* s_best) {
+double MinInside(const V3& a, const V3& d, const V3& h, double s_in, double s_out, double* s_best,
+                 int* line_k, int* line_l) {
   // The six lines l_k(s) = σ·(a_i + s d_i) - h_i, k = 2i + (σ < 0).
   double m[6];
   double c[6];
@@ -128,30 +130,35 @@ double MinInside(const V3& a, const V3& d, const V3& h, double s_in, double s_ou
   }
   double best = InsideValue(a + s_in * d, h);
   *s_best = s_in;
-  auto consider = [&](double s) {
+  *line_k = *line_l = -1;
+  auto consider = [&](double s, int k, int l) {
     const double v = InsideValue(a + s * d, h);
     if (v < best) {
       best = v;
       *s_best = s;
+      *line_k = k;
+      *line_l = l;
     }
   };
-  consider(s_out);
+  consider(s_out, -1, -1);
   for (int k = 0; k < 6; ++k) {
     for (int l = k + 1; l < 6; ++l) {
       const double dm = m[k] - m[l];
       if (std::abs(dm) < kTiny) continue;
       const double s = (c[l] - c[k]) / dm;
-      if (s > s_in && s < s_out) consider(s);
+      if (s > s_in && s < s_out) consider(s, k, l);
     }
   }
   return best;
 }
 
 /// Signed distance from the segment's axis to the box and the axis parameter (local frame).
-double SegmentBoxLocal(const V3& a, const V3& d, const V3& h, double* s) {
+/// *kink = the two face lines (k = 2i + [σ < 0]) crossing at the minimum inside, else -1.
+double SegmentBoxLocal(const V3& a, const V3& d, const V3& h, double* s, int* kink_k, int* kink_l) {
   double s_in = 0.0;
   double s_out = 0.0;
-  if (ClipToBox(a, d, h, &s_in, &s_out)) return MinInside(a, d, h, s_in, s_out, s);
+  *kink_k = *kink_l = -1;
+  if (ClipToBox(a, d, h, &s_in, &s_out)) return MinInside(a, d, h, s_in, s_out, s, kink_k, kink_l);
   return std::sqrt(MinOutsideSq(a, d, h, s));
 }
 
@@ -365,7 +372,9 @@ double CapsuleBoxDistance(const Capsule& a, const Box& b) {
   const V3 la = b.R.transpose() * (a.p0 - b.centre);
   const V3 lb = b.R.transpose() * (a.p1 - b.centre);
   double s = 0.0;
-  return SegmentBoxLocal(la, lb - la, b.half, &s) - a.radius;
+  int k = -1;
+  int l = -1;
+  return SegmentBoxLocal(la, lb - la, b.half, &s, &k, &l) - a.radius;
 }
 
 double CapsuleCylinderDistance(const Capsule& a, const Cylinder& b) {
@@ -415,27 +424,70 @@ void CapsuleCapsuleWitness(const Capsule& a, const Capsule& b, Witness* w) {
 void CapsuleBoxWitness(const Capsule& a, const Box& b, Witness* w) {
   const V3 la = b.R.transpose() * (a.p0 - b.centre);
   const V3 lb = b.R.transpose() * (a.p1 - b.centre);
+  const V3 d = lb - la;
   double s = 0.0;
-  SegmentBoxLocal(la, lb - la, b.half, &s);
-  const V3 x = la + s * (lb - la);
+  int k = -1;
+  int l = -1;
+  SegmentBoxLocal(la, d, b.half, &s, &k, &l);
+  const V3 x = la + s * d;
   V3 y;
   V3 m;
   const double sdf = PointBoxLocal(x, b.half, &y, &m);
   FinishWitness(b.centre + b.R * x, a.radius, sdf, b.centre + b.R * y, b.R * m, w);
   w->s = s;
   w->t = 0.0;
+  if (k >= 0 && l >= 0) {
+    // Inside, at the crossing of two face lines f_k = σ_k x_i - h_i: the exact derivative is
+    // λ·g_l + (1 - λ)·g_k with λ = f'_k/(f'_k - f'_l) (implicit function theorem on f_k = f_l).
+    auto grad = [](int line) {
+      V3 g = V3::Zero();
+      g[line / 2] = (line % 2 == 0) ? 1.0 : -1.0;
+      return g;
+    };
+    const V3 gk = grad(k);
+    const V3 gl = grad(l);
+    const double fk = gk.dot(d);
+    const double fl = gl.dot(d);
+    if (fk * fl < 0.0) {
+      const double lambda = fk / (fk - fl);
+      w->normal = -(b.R * (lambda * gl + (1.0 - lambda) * gk));
+    }
+  }
 }
 
 void CapsuleCylinderWitness(const Capsule& a, const Cylinder& b, Witness* w) {
   const CylFrame f = MakeCylFrame(b);
   double s = 0.0;
   SegmentCylMin(f, a.p0, a.p1, &s);
-  const V3 x = a.p0 + s * (a.p1 - a.p0);
+  const V3 d = a.p1 - a.p0;
+  const V3 x = a.p0 + s * d;
   V3 y;
   V3 m;
   const double sdf = PointCylClosest(f, x, &y, &m);
   FinishWitness(x, a.radius, sdf, y, m, w);
   w->s = s;
+  if (sdf < 0.0 && s > 0.0 && s < 1.0) {
+    // Inside, the minimum along the axis can sit where the side and a cap are equally deep
+    // (a kink of max(ρ - r, |z| - h)); moving the capsule then moves that point, and the
+    // exact derivative is the combination λ·g_cap + (1 - λ)·g_side, λ = f'_side/(f'_side -
+    // f'_cap), with f' the slopes along the axis (implicit function theorem on f_side = f_cap).
+    const V3 v = x - f.centre;
+    const double z = v.dot(f.u);
+    const V3 radial = v - z * f.u;
+    const double rho = radial.norm();
+    const double side = rho - f.r;
+    const double cap = std::abs(z) - f.half;
+    if (rho > kTiny && std::abs(side - cap) <= 1e-8 * (1.0 + d.norm())) {
+      const V3 g_side = radial / rho;
+      const V3 g_cap = (z >= 0.0 ? 1.0 : -1.0) * f.u;
+      const double f_side = g_side.dot(d);
+      const double f_cap = g_cap.dot(d);
+      if (f_side * f_cap < 0.0) {
+        const double lambda = f_side / (f_side - f_cap);
+        w->normal = -(lambda * g_cap + (1.0 - lambda) * g_side);
+      }
+    }
+  }
   w->t = 0.0;
 }
 

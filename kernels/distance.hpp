@@ -10,11 +10,14 @@
 //   +normal·δ, moving A by δ by -normal·δ (first order; a subgradient at kinks). For A spanned
 //   between a0 and a1, the witness lies on the axis at (1-s)·a0 + s·a1, so ∂d/∂a0 = -(1-s)·n,
 //   ∂d/∂a1 = -s·n (the envelope theorem: the witness' own motion does not contribute).
-// - Separated: distance = Euclidean distance, p_b - p_a = distance·normal.
-//   Penetrating: distance = -(depth of the deepest point of A's axis in B) - r_A; this equals the
-//   negative penetration depth for sphere/capsule vs sphere/capsule/plane; for boxes and
-//   cylinders it is ≥ -(translational penetration depth) with the same zero crossing (an axis
-//   point at depth δ needs a translation ≥ δ to leave B).
+// - Separated: distance = Euclidean distance, p_b - p_a = distance·normal (exact).
+// - Penetrating: sphere/capsule vs sphere/capsule/plane: distance = -(penetration depth)
+//   exactly. Capsule vs box/cylinder: distance = -(depth of the deepest axis point in B) - r_A,
+//   which is ≥ -(translational penetration depth) with the same zero crossing (an axis point at
+//   depth δ needs a translation ≥ δ to leave B). This measure, unlike the translational depth,
+//   keeps the endpoint rule above exact; where the deepest point sits on a tie of two faces
+//   (box faces, cylinder side and cap), `normal` is the exact derivative (a convex combination
+//   of the two face normals, norm ≤ 1) and p_b - p_a = distance·normal no longer holds.
 // - Everything is allocation-free and Eigen-only.
 #pragma once
 
@@ -49,7 +52,7 @@ struct Witness {
   double distance = 0.0;                              ///< signed, m
   Eigen::Vector3d p_a = Eigen::Vector3d::Zero();      ///< witness on A's surface
   Eigen::Vector3d p_b = Eigen::Vector3d::Zero();      ///< witness on B's surface
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< unit, from A toward B
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< ∂d/∂(translation of B); unit (see above)
   double s = 0.0;                                     ///< A's axis parameter of the witness, [0, 1]
   double t = 0.0;  ///< B's axis parameter when B is a segment/capsule, else 0
 };

@@ -33,6 +33,22 @@ owb_add_test(smoothing_test LABELS unit SOURCES
   smoothing/smoothing_test.cpp
 )
 
+owb_add_test(collision_test LABELS unit SOURCES
+  collision/distance_test.cpp
+  collision/collision_model_test.cpp
+  collision/stl_reader_test.cpp
+)
+target_link_libraries(collision_test PRIVATE fcl)
+
+owb_add_test(forbidden_test LABELS unit SOURCES
+  forbidden/forbidden_map_test.cpp
+)
+
+owb_add_test(mesh_containment_test LABELS unit SOURCES
+  robot/mesh_containment_test.cpp
+  kernels/urdf_chain.cpp
+)
+
 add_subdirectory(io)
 
 owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)

@@ -397,6 +397,26 @@ double GridSignedDistance(const std::vector<std::uint8_t>& cells, int w, int h, 
       }
     }
   }
+  if (!inside && !(best <= 2.0 * res)) {
+    // Far from every forbidden cell (or outside the map): the 3×3 feature answers may miss
+    // the nearest cell; scan the forbidden cells that border free space (exact).
+    for (int iy = 0; iy < h; ++iy) {
+      for (int ix = 0; ix < w; ++ix) {
+        if (!cells[static_cast<std::size_t>(iy) * w + ix]) continue;
+        const bool border = ix == 0 || iy == 0 || ix == w - 1 || iy == h - 1 ||
+                            !cells[iy * w + ix - 1] || !cells[iy * w + ix + 1] ||
+                            !cells[(iy - 1) * w + ix] || !cells[(iy + 1) * w + ix];
+        if (!border) continue;
+        const V2 clo(lo.x() + ix * res, lo.y() + iy * res);
+        V2 c;
+        const double dist = PointBoxDistance(p, clo, clo + V2::Constant(res), &c);
+        if (dist < best) {
+          best = dist;
+          best_c = c;
+        }
+      }
+    }
+  }
   if (!std::isfinite(best)) {
     *grad = V2::Zero();
     return kInf;
