@@ -6,3 +6,6 @@ function(owb_add_benchmark name)
 endfunction()
 
 owb_add_benchmark(kinematics_benchmark kinematics_benchmark.cpp)
+
+owb_add_benchmark(smoothing_benchmark smoothing_benchmark.cpp)
+target_compile_definitions(smoothing_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
