@@ -93,7 +93,7 @@ TEST(Smoothing, TimeLimitIsHonoured) {
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(40), &seed));
   SmoothingControls c;
-  c.time_limit_s = 0.02;
+  c.time_limit_s = 0.05;
   const auto t0 = std::chrono::steady_clock::now();
   const SmoothingOutcome out = SmoothTrajectory(p, seed, c);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -26,7 +26,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr int kMaxRounds = 4;                  // solve rounds adding geometry rows
-constexpr double kCollisionActivation = 0.15;  // m beyond the margin: rows from the seed
+constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
 constexpr double kForbiddenActivation = 0.5;   // m
 
 /// Geometry rows near contact on the trajectory x of `nlp` (the seed spline at first).
@@ -172,14 +172,31 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   opt.hessian = controls.hessian;
   opt.print_level = controls.print_level;
 
+  const auto stopped = [&] {
+    if (controls.cancel != nullptr && controls.cancel->load(std::memory_order_relaxed)) {
+      out.cancelled = true;
+    } else if (Clock::now() >= opt.deadline) {
+      out.time_limit = true;
+    } else {
+      return false;
+    }
+    out.smoothed.solver = {
+        "User_Requested_Stop", out.stats.iterations,
+        out.cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit"};
+    return true;
+  };
+  if (stopped()) return finish();
+
   std::unique_ptr<SmoothingNlp> nlp;
   IpoptRun run;
   ValidationReport report;
   for (int round = 0; round < kMaxRounds; ++round) {
+    if (round > 0 && stopped()) return finish();
     nlp = std::make_unique<SmoothingNlp>(problem, seed, geometry);
     nlp->SetThreads(controls.threads);
-    const std::vector<double> warm = round == 0 ? nlp->StartPoint() : x;
-    run = RunIpopt(*nlp, warm, opt);
+    // Every round starts from the seed: a primal-only warm start from the previous optimum
+    // (multipliers lost) proved far less reliable with Ipopt than a cold start.
+    run = RunIpopt(*nlp, nlp->StartPoint(), opt);
     out.stats.iterations += run.iterations;
     out.stats.time_solver_s += run.time_solver_s;
     out.stats.time_evaluations_s += run.time_evaluations_s;
