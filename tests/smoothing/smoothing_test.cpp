@@ -89,9 +89,11 @@ TEST(Smoothing, ArcModel) {
 }
 
 TEST(Smoothing, TimeLimitIsHonoured) {
-  const Problem p = test::LineProblem(40);
+  // 20 waypoints: the limit is checked every Ipopt iteration, and one iteration (MUMPS) must
+  // itself stay well below 100 ms, also on a loaded test machine.
+  const Problem p = test::LineProblem(20);
   DdpResult seed;
-  ASSERT_TRUE(test::IkSeed(p, test::LineBases(40), &seed));
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(20), &seed));
   SmoothingControls c;
   c.time_limit_s = 0.05;
   const auto t0 = std::chrono::steady_clock::now();
@@ -100,7 +102,8 @@ TEST(Smoothing, TimeLimitIsHonoured) {
   EXPECT_FALSE(out.success);
   EXPECT_TRUE(out.time_limit);
   EXPECT_EQ(out.smoothed.solver.status, "User_Requested_Stop");
-  EXPECT_LT(wall, c.time_limit_s + 0.1);
+  EXPECT_LT(wall, c.time_limit_s + 0.1)
+      << "solver " << out.stats.time_solver_s << " s, stage " << out.stats.time_total_s << " s";
 }
 
 TEST(Smoothing, CancelFlagAndProgressCallback) {

@@ -31,7 +31,7 @@ constexpr double kForbiddenActivation = 0.5;   // m
 
 /// Geometry rows near contact on the trajectory x of `nlp` (the seed spline at first).
 void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vector<double>& x,
-                SmoothingGeometry* g) {
+                Clock::time_point deadline, SmoothingGeometry* g) {
   const int n = nlp.WaypointCount();
   const int s_count = nlp.SamplesPerInterval();
   const auto& wps = problem.task.waypoints;
@@ -44,6 +44,7 @@ void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vect
   const std::vector<Eigen::Vector2d> footprint = FootprintPoints(problem);
   const double margin = problem.planner.collision_margin;
   for (int i = 1; i < n; ++i) {
+    if (Clock::now() >= deadline) return;  // the caller reports the time limit
     for (int k = 0; k <= s_count; ++k) {
       const double t =
           k == s_count ? wps[i].t : wps[i - 1].t + (wps[i].t - wps[i - 1].t) * k / s_count;
@@ -152,16 +153,6 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     forbidden = std::make_unique<ForbiddenMap>(fa);
   }
 
-  SmoothingGeometry geometry;
-  geometry.collision = collision.get();
-  geometry.forbidden = forbidden.get();
-  std::vector<double> x;
-  {
-    const SmoothingNlp plain(problem, seed);
-    x = plain.StartPoint();
-    SelectRows(problem, plain, x, &geometry);
-  }
-
   IpoptRunOptions opt;
   opt.max_iter = problem.planner.smoothing.ipopt.max_iter;
   opt.tol = problem.planner.smoothing.ipopt.tol;
@@ -171,6 +162,16 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   opt.progress = controls.progress;
   opt.hessian = controls.hessian;
   opt.print_level = controls.print_level;
+
+  SmoothingGeometry geometry;
+  geometry.collision = collision.get();
+  geometry.forbidden = forbidden.get();
+  std::vector<double> x;
+  {
+    const SmoothingNlp plain(problem, seed);
+    x = plain.StartPoint();
+    SelectRows(problem, plain, x, opt.deadline, &geometry);
+  }
 
   const auto stopped = [&] {
     if (controls.cancel != nullptr && controls.cancel->load(std::memory_order_relaxed)) {
