@@ -35,8 +35,8 @@ PITCH_START_DEG = 135.0         # rotation about y: TCP z = (sin p, 0, cos p): f
 PITCH_END_DEG = 180.0           # straight down
 SUN_ELEVATION_DEG = 27.0
 SUN_RAY_LENGTH = 50.0           # m
-FORBIDDEN = [[1.0, 0.25], [1.8, 0.25], [1.8, 0.9], [1.0, 0.9]]  # x, y in m, counter-clockwise
-ROCK = {"id": "rock", "shape": "sphere", "radius": 0.25, "p": [2.6, -0.35, 0.05]}
+FORBIDDEN = [[0.8, -0.6], [1.4, -0.6], [1.4, -0.15], [0.8, -0.15]]  # x, y in m, counter-clockwise
+ROCK = {"id": "rock", "shape": "sphere", "radius": 0.25, "p": [2.6, -0.6, 0.05]}
 BOULDER_CENTRE = (3.0, 2.35, 0.0)  # m, base of the boulder on the ground
 BOULDER_HALF = (0.35, 0.3, 0.45)   # half extents of the stretched octahedron, m
 LATTICE = {"xy_step": 0.1, "heading_step": 0.2}

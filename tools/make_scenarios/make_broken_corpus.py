@@ -99,6 +99,9 @@ add("region_min_above_max", "planner.lattice.region.x: needs min <= max (got [2,
 add("lattice_absurd_step", "planner.lattice: lattice too large: up to 3.2e+12 candidate poses "
     "per waypoint (xy_step 1e-06 m, 1 headings), more than 2e+08; use a coarser xy_step or "
     "heading_step", lambda d: d["planner"]["lattice"].update(xy_step=1e-6, heading_step=6.0))
+add("region_far_from_origin", "planner.lattice: region too far from the origin for this "
+    "xy_step (|x| / xy_step = 5e+09 > 1e+09)",
+    lambda d: d["planner"]["lattice"]["region"].update(x=[5e8, 5e8 + 2.0]))
 add("base_motion_unknown", 'planner.base_motion: must be one of "turn_in_place", "arc" '
     '(got "spline")', lambda d: d["planner"].update(base_motion="spline"))
 add("threads_negative", "planner.threads: must be >= 0 (got -2)",

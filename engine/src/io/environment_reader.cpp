@@ -191,7 +191,13 @@ ForbiddenGrid ReadMap(const nlohmann::json& j, const std::string& path,
                       const std::string& base_dir) {
   if (j.is_object() && j.contains("yaml")) {
     const Object o(j, path, {"yaml"});
-    return LoadOccupancyMapYaml(ResolvePath(base_dir, AsString(j.at("yaml"), o.PathOf("yaml"))));
+    const std::string file = ResolvePath(base_dir, AsString(j.at("yaml"), o.PathOf("yaml")));
+    try {
+      return LoadOccupancyMapYaml(file);
+    } catch (const InputError& e) {
+      // File errors carry the file and line/byte; prefix the JSON path that named the file.
+      Fail(path, e.what());
+    }
   }
   return ReadInlineGrid(j, path);
 }
@@ -207,18 +213,12 @@ ForbiddenAreas ReadForbidden(const Object& o, const std::string& base_dir) {
   if (o.Has("occupancy_map")) {
     const nlohmann::json& m = o.json().at("occupancy_map");
     const std::string mpath = o.PathOf("occupancy_map");
-    try {
-      if (m.is_array()) {
-        for (std::size_t i = 0; i < m.size(); ++i)
-          f.grids.push_back(ReadMap(m[i], Index(mpath, i), base_dir));
-      } else {
-        f.grids.push_back(ReadMap(m, mpath, base_dir));
+    if (m.is_array()) {
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        f.grids.push_back(ReadMap(m[i], Index(mpath, i), base_dir));
       }
-    } catch (const InputError& e) {
-      // File errors carry the file and line/byte; prefix the JSON path that named the file.
-      const std::string what = e.what();
-      if (what.rfind(mpath, 0) == 0) throw;
-      Fail(mpath, what);
+    } else {
+      f.grids.push_back(ReadMap(m, mpath, base_dir));
     }
   }
   return f;

@@ -168,6 +168,7 @@ void ReadPlanner(const nlohmann::json& j, PlannerSettings* s) {
 // The estimate enumerates the candidate poses, so an absurd step is refused first from a bound
 // computed without allocation: the lattice points in the disc of the arm's reach × headings.
 constexpr double kMaxPosesPerWaypoint = 2e8;
+constexpr double kMaxLatticeIndex = 1e9;
 
 void CheckLatticeSize(const Problem& p) {
   const LatticeSettings& l = p.planner.lattice;
@@ -176,6 +177,13 @@ void CheckLatticeSize(const Problem& p) {
   const double side_x = std::min(2.0 * reach, region[1] - region[0]) / l.xy_step + 1.0;
   const double side_y = std::min(2.0 * reach, region[3] - region[2]) / l.xy_step + 1.0;
   const double headings = std::max(1.0, std::round(2.0 * std::numbers::pi / l.heading_step));
+  // Lattice indices are 32-bit: keep every region bound well inside their range.
+  const double far = std::max(
+      {std::abs(region[0]), std::abs(region[1]), std::abs(region[2]), std::abs(region[3])});
+  if (far / l.xy_step > kMaxLatticeIndex) {
+    Fail("planner.lattice", "region too far from the origin for this xy_step (|x| / xy_step = " +
+                                io::Num(far / l.xy_step) + " > " + io::Num(kMaxLatticeIndex) + ")");
+  }
   const double bound = side_x * side_y * headings;
   if (bound > kMaxPosesPerWaypoint) {
     char buf[320];
