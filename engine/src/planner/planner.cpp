@@ -1,13 +1,16 @@
 // The pipeline of architecture.md, one way: Problem → DDP → smoothing → checker → PlanResult.
 #include "planner/planner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
 #include "ddp/ddp_solver.hpp"
 #include "ddp/lattice_estimate.hpp"
 #include "ddp/node_checks.hpp"
+#include "check/checker.hpp"
 #include "planner/linear_sampling.hpp"
+#include "smoothing/smoothing.hpp"
 
 namespace owb {
 namespace {
@@ -66,16 +69,72 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
   result.has_ddp = true;
   result.ddp = std::move(ddp.result);
 
-  // Smoothing (problem.md §6) is not part of this build yet: the result carries the DDP
-  // trajectory's linear interpolation with status ddp_only (files.md).
+  // Smoothing (problem.md §6). Success needs Ipopt's convergence, the stage's own dense
+  // validation and then the independent checker; otherwise the result carries the DDP
+  // trajectory, linearly interpolated, with status ddp_only and the reason.
+  const auto t_smooth = Clock::now();
+  bool smoothed_ok = false;
+  std::string why_not;
+  SolverInfo solver_info;
+  if (smoothing) {
+    SmoothingControls sc;
+    sc.threads = threads;
+    sc.cancel = controls.cancel;
+    sc.time_limit_s =
+        limit > 0.0 ? std::max(0.0, limit - std::chrono::duration<double>(t_smooth - t_start).count())
+                    : 1e9;
+    if (controls.progress) {
+      sc.progress = [&](double f) { return controls.progress(ddp_share + 0.25 * f); };
+    }
+    SmoothingOutcome so = SmoothTrajectory(problem, result.ddp, sc);
+    solver_info = so.smoothed.solver;
+    result.stats.time_s.smoothing = std::chrono::duration<double>(Clock::now() - t_smooth).count();
+    if (so.cancelled) {
+      result.status = PlanStatus::kCancelled;
+      why_not = "cancelled during smoothing";
+    } else if (so.time_limit) {
+      why_not = "time limit reached during smoothing";
+    } else if (!so.success) {
+      why_not = "smoothing did not succeed (" + so.smoothed.solver.status + ")";
+      if (!so.violations.empty()) {
+        why_not += ": " + so.violations.front().constraint + " " + so.violations.front().detail;
+      }
+    } else {
+      result.smoothed = std::move(so.smoothed);
+      const auto t_check = Clock::now();
+      CheckOptions co;
+      co.kind = TrajectoryKind::kSmoothed;
+      const CheckVerdict v = CheckTrajectory(problem, result.smoothed.trajectory, co);
+      result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
+      if (v.verdict == "pass") {
+        smoothed_ok = true;
+        result.check = v;
+      } else {
+        why_not = "the smoothed trajectory failed the checker (" +
+                  (v.violations.empty() ? std::string("?") : v.violations.front().constraint) + ")";
+      }
+    }
+  }
   result.has_smoothed = true;
-  result.smoothed.trajectory = SampleLinear(result.ddp.trajectory, problem.planner.output_rate_hz);
-  result.smoothed.cost_continuous = result.ddp.cost_continuous;
-  result.smoothed.solver.status = smoothing ? "not_available" : "disabled";
-  result.status = PlanStatus::kDdpOnly;
-  result.message = smoothing ? "smoothing stage not available in this build: DDP trajectory, "
-                               "linearly interpolated"
-                             : "smoothing disabled: DDP trajectory, linearly interpolated";
+  if (smoothed_ok) {
+    result.status = PlanStatus::kOptimal;
+    result.message.clear();
+  } else {
+    result.smoothed = SmoothedResult{};
+    result.smoothed.trajectory =
+        SampleLinear(result.ddp.trajectory, problem.planner.output_rate_hz);
+    result.smoothed.cost_continuous = result.ddp.cost_continuous;
+    result.smoothed.solver = solver_info;
+    if (!smoothing) result.smoothed.solver.status = "disabled";
+    if (result.status != PlanStatus::kCancelled) result.status = PlanStatus::kDdpOnly;
+    result.message = smoothing ? why_not + ": DDP trajectory, linearly interpolated"
+                               : "smoothing disabled: DDP trajectory, linearly interpolated";
+    const auto t_check = Clock::now();
+    CheckOptions co;
+    co.kind = TrajectoryKind::kDdp;
+    result.check = CheckTrajectory(problem, result.ddp.trajectory, co);
+    result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
+  }
   if (controls.progress) controls.progress(1.0);
   result.stats.time_s.total = std::chrono::duration<double>(Clock::now() - t_start).count();
   return result;
