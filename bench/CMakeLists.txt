@@ -7,5 +7,8 @@ endfunction()
 
 owb_add_benchmark(kinematics_benchmark kinematics_benchmark.cpp)
 
+owb_add_benchmark(ddp_benchmark ddp_benchmark.cpp memory_counter.cpp)
+target_compile_definitions(ddp_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 owb_add_benchmark(smoothing_benchmark smoothing_benchmark.cpp)
 target_compile_definitions(smoothing_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -51,6 +51,12 @@ owb_add_test(mesh_containment_test LABELS unit SOURCES
 
 add_subdirectory(io)
 
+owb_add_test(binding_test LABELS scenario SOURCES
+  ddp/constraint_binding_test.cpp
+  ddp/golden_test.cpp
+)
+target_link_libraries(binding_test PRIVATE nlohmann_json::nlohmann_json)
+
 owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)
 target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:optiwb>")
 add_dependencies(check_cli_test optiwb)
