@@ -12,3 +12,5 @@ target_compile_definitions(ddp_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURC
 
 owb_add_benchmark(smoothing_benchmark smoothing_benchmark.cpp)
 target_compile_definitions(smoothing_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+owb_add_benchmark(collision_benchmark collision_benchmark.cpp)

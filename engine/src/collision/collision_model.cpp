@@ -253,7 +253,23 @@ Shape CollisionModel::BodyShapeW(int body, const Eigen::Isometry3d& X_WB,
 }
 
 void CollisionModel::PlaceArm(const ArmPoints& p, CollisionData* data) const {
-  for (std::size_t k = 0; k < arm_bodies_.size(); ++k) data->arm_[k] = ArmShape(arm_bodies_[k], p);
+  // In place: the hot loop must not build and copy whole Shape objects.
+  for (std::size_t k = 0; k < arm_bodies_.size(); ++k) {
+    const BodyGeom& g = bodies_[arm_bodies_[k]];
+    Shape& s = data->arm_[k];
+    if (g.cylinder) {
+      s.type = ShapeType::kCylinder;
+      s.cyl.p0 = p[g.from];
+      s.cyl.p1 = p[g.to];
+      s.cyl.radius = g.radius;
+    } else {
+      s.type = ShapeType::kCapsule;
+      s.cap.p0 = p[g.from];
+      s.cap.p1 = p[g.to];
+      s.cap.radius = g.radius;
+    }
+    collision_detail::ComputeAabb(&s);
+  }
 }
 
 bool CollisionModel::SelfCollisionFree(const ArmPoints& p_B, CollisionData* data) const {
