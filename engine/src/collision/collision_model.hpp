@@ -13,7 +13,8 @@
 // its signed distance ≥ collision_margin (shadow: no margin, the ray only must not touch).
 //
 // Gradients for the smoothing stage (the contract): for a PairDistance of the pair (A, B), with
-// n = normal_W (unit, from A toward B) and d = distance (signed):
+// n = normal_W (from A toward B; unit except at a face tie in penetration, where it is
+// the exact derivative, see kernels/distance.hpp) and d = distance (signed):
 //   - A (or B) an arm body spanned between skeleton points P_from, P_to (in W): the witness on
 //     its axis is (1-s)·P_from + s·P_to with s = s_a (s_b for B); then
 //       ∂d/∂P_from = -(1-s_a)·n, ∂d/∂P_to = -s_a·n            for A,
