@@ -128,7 +128,9 @@ void AddCheckScenarioCommand(CLI::App& app, int* exit_code) {
     Problem problem;
     std::string error;
     if (!ReadScenarioFile(*file, &problem, &error)) {
-      std::fprintf(stderr, "%s: %s\n", file->c_str(), error.c_str());
+      // The reader already names the file when it cannot open it.
+      std::fprintf(stderr, "%s\n",
+                   error.rfind(*file, 0) == 0 ? error.c_str() : (*file + ": " + error).c_str());
       *exit_code = 2;
       return;
     }

@@ -31,7 +31,9 @@ int RunPlan(const PlanOptions& opt) {
   Problem problem;
   std::string error;
   if (!ReadScenarioFile(opt.scenario, &problem, &error)) {
-    std::fprintf(stderr, "%s: %s\n", opt.scenario.c_str(), error.c_str());
+    std::fprintf(
+        stderr, "%s\n",
+        error.rfind(opt.scenario, 0) == 0 ? error.c_str() : (opt.scenario + ": " + error).c_str());
     return 2;
   }
   if (!opt.quiet) std::fputs(ScenarioSummary(problem).c_str(), stdout);
