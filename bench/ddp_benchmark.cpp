@@ -52,15 +52,30 @@ void BM_Ddp(benchmark::State& state, double xy, double heading) {
   state.counters["feas_s"] = t.feasibility;
   state.counters["relax_s"] = t.relaxation;
   state.counters["ns_per_trans_core"] =
-      out.stats.transitions > 0 ? t.relaxation * 1e9 * threads / static_cast<double>(out.stats.transitions) : 0.0;
+      out.stats.transitions > 0
+          ? t.relaxation * 1e9 * threads / static_cast<double>(out.stats.transitions)
+          : 0.0;
   state.counters["narrow_calls"] = static_cast<double>(out.stats.narrow_phase_calls);
   state.counters["peak_MiB"] = static_cast<double>(peak) / (1024.0 * 1024.0);
   state.counters["cost"] = out.dp_cost;
 }
 
-BENCHMARK_CAPTURE(BM_Ddp, lattice_0p2_0p4, 0.2, 0.4)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Ddp, lattice_0p1_0p2, 0.1, 0.2)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Ddp, lattice_0p05_0p1, 0.05, 0.1)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_Ddp, lattice_0p2_0p4, 0.2, 0.4)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Ddp, lattice_0p1_0p2, 0.1, 0.2)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Ddp, lattice_0p05_0p1, 0.05, 0.1)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

@@ -15,7 +15,8 @@ void* Allocate(std::size_t n) {
   auto* p = static_cast<unsigned char*>(std::malloc(n + kHeader));
   if (p == nullptr) throw std::bad_alloc();
   *reinterpret_cast<std::size_t*>(p) = n;
-  const std::int64_t live = g_live.fetch_add(static_cast<std::int64_t>(n)) + static_cast<std::int64_t>(n);
+  const std::int64_t live =
+      g_live.fetch_add(static_cast<std::int64_t>(n)) + static_cast<std::int64_t>(n);
   std::int64_t peak = g_peak.load(std::memory_order_relaxed);
   while (live > peak && !g_peak.compare_exchange_weak(peak, live)) {
   }

@@ -94,9 +94,9 @@ void ArmPointJacobian(const SrsArm& arm, const ArmQ& q, const Vector3d& p_MP,
   ForwardSkeleton(arm, q, &sk);
   // Joint axes: z of the frame before a z rotation, ±y before a y rotation (joint 4 turns
   // about -y). Each axis passes through S (joints 1-3), E (joint 4) or W (joints 5-7).
-  const std::array<Vector3d, kArmDof> axis = {
-      Vector3d::UnitZ(), r[0].col(1), r[1].col(2), -r[2].col(1),
-      r[3].col(2),       r[4].col(1), r[5].col(2)};
+  const std::array<Vector3d, kArmDof> axis = {Vector3d::UnitZ(), r[0].col(1), r[1].col(2),
+                                              -r[2].col(1),      r[3].col(2), r[4].col(1),
+                                              r[5].col(2)};
   const std::array<const Vector3d*, kArmDof> point = {&sk.p_MS, &sk.p_MS, &sk.p_MS, &sk.p_ME,
                                                       &sk.p_MW, &sk.p_MW, &sk.p_MW};
   for (int j = 0; j < kArmDof; ++j) {
@@ -180,8 +180,7 @@ int SolveIkFixedQ3(const SrsArm& arm, const Matrix3d& R_MF, const Vector3d& p_MF
         if (M(2, 2) > 0.0) {
           emit(singular.q5, 0.0, std::atan2(M(1, 0), M(0, 0)) - singular.q5, false);
         } else {
-          emit(singular.q5, std::numbers::pi, singular.q5 + std::atan2(M(1, 0), M(1, 1)),
-               false);
+          emit(singular.q5, std::numbers::pi, singular.q5 + std::atan2(M(1, 0), M(1, 1)), false);
         }
       } else {
         const double q6 = std::atan2(s6_abs, M(2, 2));

@@ -23,7 +23,7 @@ struct IkBatchTask {
 
 /// Caller-owned output arrays, each of capacity n_poses·kMaxIkBranches (count: n_poses).
 struct IkTableView {
-  double* q[kArmDof] = {};       ///< q[j][slot]: joint j+1, rad
+  double* q[kArmDof] = {};         ///< q[j][slot]: joint j+1, rad
   std::uint8_t* branch = nullptr;  ///< branch id of each slot
   std::uint8_t* count = nullptr;   ///< solutions per pose
 };

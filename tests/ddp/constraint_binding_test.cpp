@@ -57,13 +57,15 @@ TEST_P(Analog1Binding, OffViolatesOnMeets) {
   relaxed.planner.constraints.*(b.flag) = false;
   const DdpOutcome off = PlanDdp(relaxed);
   ASSERT_EQ(off.status, PlanStatus::kOptimal) << off.message;
-  EXPECT_EQ(Judge(full, off, b.row), RowStatus::kFail) << b.name << " off: the plan should cross it";
+  EXPECT_EQ(Judge(full, off, b.row), RowStatus::kFail)
+      << b.name << " off: the plan should cross it";
   EXPECT_LT(off.dp_cost, on.dp_cost) << "switching a binding constraint off lowers the optimum";
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenario, Analog1Binding,
-    testing::Values(Binding{"forbidden_areas", &ConstraintSwitches::forbidden_areas, "forbidden_area"},
+    testing::Values(Binding{"forbidden_areas", &ConstraintSwitches::forbidden_areas,
+                            "forbidden_area"},
                     Binding{"shadow", &ConstraintSwitches::shadow, "shadow"},
                     Binding{"environment_collision", &ConstraintSwitches::environment_collision,
                             "environment_collision"}),

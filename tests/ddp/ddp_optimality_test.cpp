@@ -81,8 +81,8 @@ Exhaustive SearchAll(const Problem& problem, const std::vector<std::vector<Node>
   std::function<void(int)> dfs = [&](int i) {
     if (i == n) {
       for (int k = 0; k < n; ++k) {
-        traj.q[k] = {seq[k]->x, seq[k]->y, seq[k]->h, seq[k]->q[0], seq[k]->q[1], seq[k]->q[2],
-                     seq[k]->q[3], seq[k]->q[4], seq[k]->q[5], seq[k]->q[6]};
+        traj.q[k] = {seq[k]->x,    seq[k]->y,    seq[k]->h,    seq[k]->q[0], seq[k]->q[1],
+                     seq[k]->q[2], seq[k]->q[3], seq[k]->q[4], seq[k]->q[5], seq[k]->q[6]};
       }
       ex.best = std::min(ex.best, DiscreteCost(problem, traj).total);
       ++ex.sequences;
@@ -106,7 +106,8 @@ void ExpectDpOptimal(const Problem& problem, std::int64_t min_sequences = 100) {
   const Exhaustive ex = SearchAll(problem, layers);
   std::string sizes;
   for (const auto& l : layers) sizes += std::to_string(l.size()) + " ";
-  ASSERT_GE(ex.sequences, min_sequences) << "the test case must have a real choice; layer sizes " << sizes;
+  ASSERT_GE(ex.sequences, min_sequences)
+      << "the test case must have a real choice; layer sizes " << sizes;
   std::printf("exhaustive: %lld feasible sequences, optimum %.12f\n",
               static_cast<long long>(ex.sequences), ex.best);
   for (int threads : {1, 2}) {

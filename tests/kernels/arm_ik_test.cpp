@@ -228,8 +228,7 @@ TEST(ArmIk, UnreachableAndNonFinitePosesGiveNoSolution) {
   kern::IkSolutions sol;
   const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   EXPECT_EQ(kern::SolveIkFixedQ3(arm, R, Eigen::Vector3d(2.0, 0.0, 0.5), 0.0, false, &sol), 0);
-  EXPECT_EQ(kern::SolveIkFixedQ3(arm, R, Eigen::Vector3d(0.0, 0.0, 0.36 + 0.126), 0.0, false,
-                                 &sol),
+  EXPECT_EQ(kern::SolveIkFixedQ3(arm, R, Eigen::Vector3d(0.0, 0.0, 0.36 + 0.126), 0.0, false, &sol),
             0);  // wrist centre on the shoulder: closer than |d_se - d_ew|
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(kern::SolveIkFixedQ3(arm, R, Eigen::Vector3d(nan, 0.0, 0.5), 0.0, false, &sol), 0);

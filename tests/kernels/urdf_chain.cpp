@@ -25,7 +25,8 @@ double EvalTerm(std::string s) {
   char op = '*';
   while (pos <= s.size()) {
     std::size_t next = s.find_first_of("*/", pos);
-    const std::string tok = s.substr(pos, next == std::string::npos ? std::string::npos : next - pos);
+    const std::string tok =
+        s.substr(pos, next == std::string::npos ? std::string::npos : next - pos);
     const double v = tok == "PI" ? std::numbers::pi : std::stod(tok);
     value = op == '*' ? value * v : value / v;
     if (next == std::string::npos) break;
@@ -103,7 +104,8 @@ UrdfChain LoadUrdfChain(const std::string& xacro_path) {
       ++found;
     }
   }
-  if (found != 8) throw std::runtime_error("urdf: expected 8 joints, found " + std::to_string(found));
+  if (found != 8)
+    throw std::runtime_error("urdf: expected 8 joints, found " + std::to_string(found));
   return chain;
 }
 

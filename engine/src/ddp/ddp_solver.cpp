@@ -76,8 +76,8 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   const BaseRules base_rules = MakeBaseRules(problem);
   std::map<double, Stencil> stencils;
 
-  if (problem.planner.constraints.shadow && problem.environment.target &&
-      problem.environment.sun && !(problem.environment.sun->elevation > 0.0)) {
+  if (problem.planner.constraints.shadow && problem.environment.target && problem.environment.sun &&
+      !(problem.environment.sun->elevation > 0.0)) {
     out.diagnostics.notes.push_back(
         "sun at or below the horizon: the target is unlit, shadow constraint skipped");
   }
@@ -123,8 +123,8 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
         it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt)).first;
       }
       src_grid.Build(layers[i - 1].poses, lattice.n_headings);
-      const RelaxStats rs = Relax(rules, it->second, lattice, layers[i - 1], src_grid, checks,
-                                  exec, stop, &relax_scratch, &layer);
+      const RelaxStats rs = Relax(rules, it->second, lattice, layers[i - 1], src_grid, checks, exec,
+                                  stop, &relax_scratch, &layer);
       out.stats.transitions += rs.transitions;
       layers[i - 1].ReleaseHeavy();
       out.stats.time_s.relaxation += Seconds(t2, Clock::now());
@@ -142,12 +142,13 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
       break;
     }
   }
-  for (const NodeCheckData& d : scratch.check_data) out.stats.narrow_phase_calls += d.narrow_phase_calls();
+  for (const NodeCheckData& d : scratch.check_data)
+    out.stats.narrow_phase_calls += d.narrow_phase_calls();
 
   const auto finish = [&] { out.stats.time_s.total = Seconds(t_start, Clock::now()); };
   if (stop.reason() != StopReason::kNone) {
-    out.status = stop.reason() == StopReason::kCancelled ? PlanStatus::kCancelled
-                                                         : PlanStatus::kTimeLimit;
+    out.status =
+        stop.reason() == StopReason::kCancelled ? PlanStatus::kCancelled : PlanStatus::kTimeLimit;
     out.message = stop.reason() == StopReason::kCancelled
                       ? "cancelled during the DDP"
                       : "time limit reached during the DDP at waypoint " +
@@ -210,8 +211,9 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
       res.base_motion.push_back(BaseMotionKind::kStart);
     } else {
       const auto& a = res.trajectory.q[i - 1];
-      const BaseMove mv = EvaluateMove(base_rules, a[0], a[1], a[2], q[0], q[1], q[2],
-                                       problem.task.waypoints[i].t - problem.task.waypoints[i - 1].t);
+      const BaseMove mv =
+          EvaluateMove(base_rules, a[0], a[1], a[2], q[0], q[1], q[2],
+                       problem.task.waypoints[i].t - problem.task.waypoints[i - 1].t);
       res.base_motion.push_back(mv.kind);
     }
   }

@@ -28,7 +28,8 @@ void SetCandidates(const Problem& problem, const Lattice& lattice, const LayerSp
   const Task& task = problem.task;
   const int n = static_cast<int>(task.waypoints.size());
   const std::optional<BasePose2>& fixed =
-      spec.waypoint == 0 ? task.start_base : (spec.waypoint == n - 1 ? task.goal_base : std::nullopt);
+      spec.waypoint == 0 ? task.start_base
+                         : (spec.waypoint == n - 1 ? task.goal_base : std::nullopt);
   s->candidates.clear();
   s->x.clear();
   s->y.clear();
@@ -81,8 +82,7 @@ void SolveLayerIk(const Problem& problem, const LayerSpec& spec, const Executor&
 }
 
 void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const LayerSpec& spec,
-                     const Executor& exec, LayerScratch* s, Layer* layer,
-                     LayerDiagnostics* diag) {
+                     const Executor& exec, LayerScratch* s, Layer* layer, LayerDiagnostics* diag) {
   const RobotModel& robot = problem.robot;
   const kern::SrsArm arm = robot.Arm();
   const ConstraintSwitches& on = problem.planner.constraints;
@@ -136,8 +136,8 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
         kern::ArmSkeleton sk;
         kern::ForwardSkeleton(arm, q, &sk);
         const Eigen::Vector3d p_MT = sk.p_MF + robot.tool_length * sk.R_MF.col(2);
-        const std::array<Eigen::Vector3d, 6> p_M = {Eigen::Vector3d::Zero(), sk.p_MS, sk.p_ME,
-                                                    sk.p_MW, sk.p_MF, p_MT};
+        const std::array<Eigen::Vector3d, 6> p_M = {
+            Eigen::Vector3d::Zero(), sk.p_MS, sk.p_ME, sk.p_MW, sk.p_MF, p_MT};
         std::array<Eigen::Vector3d, 6> p_B;
         std::array<Eigen::Vector3d, 6> p_W;
         for (int a = 0; a < 6; ++a) {

@@ -27,7 +27,8 @@ double Lattice::Heading(std::int32_t m) const { return kern::WrapAngle(m * headi
 Lattice MakeLattice(const Problem& problem) {
   Lattice lat;
   lat.dx = problem.planner.lattice.xy_step;
-  lat.n_headings = std::max(1, static_cast<int>(std::lround(kTwoPi / problem.planner.lattice.heading_step)));
+  lat.n_headings =
+      std::max(1, static_cast<int>(std::lround(kTwoPi / problem.planner.lattice.heading_step)));
   lat.heading_step = kTwoPi / lat.n_headings;
   lat.region = EffectiveRegion(problem);
   lat.k_min = static_cast<std::int32_t>(std::ceil((lat.region[0] - 1e-9) / lat.dx));
@@ -55,8 +56,8 @@ BaseRules MakeBaseRules(const Problem& problem) {
   return r;
 }
 
-BaseMove EvaluateMove(const BaseRules& rules, double x0, double y0, double h0, double x1,
-                      double y1, double h1, double dt) {
+BaseMove EvaluateMove(const BaseRules& rules, double x0, double y0, double h0, double x1, double y1,
+                      double h1, double dt) {
   BaseMove mv;
   mv.dx = x1 - x0;
   mv.dy = y1 - y0;
@@ -172,10 +173,14 @@ void EnumerateCandidates(const Problem& problem, const Lattice& lattice, int way
     const double s = std::sin(h);
     const double cx = p_WW.x() - (c * c_B.x() - s * c_B.y());
     const double cy = p_WW.y() - (s * c_B.x() + c * c_B.y());
-    const auto k0 = std::max(lattice.k_min, static_cast<std::int32_t>(std::ceil((cx - r_out) / lattice.dx)));
-    const auto k1 = std::min(lattice.k_max, static_cast<std::int32_t>(std::floor((cx + r_out) / lattice.dx)));
-    const auto l0 = std::max(lattice.l_min, static_cast<std::int32_t>(std::ceil((cy - r_out) / lattice.dx)));
-    const auto l1 = std::min(lattice.l_max, static_cast<std::int32_t>(std::floor((cy + r_out) / lattice.dx)));
+    const auto k0 =
+        std::max(lattice.k_min, static_cast<std::int32_t>(std::ceil((cx - r_out) / lattice.dx)));
+    const auto k1 =
+        std::min(lattice.k_max, static_cast<std::int32_t>(std::floor((cx + r_out) / lattice.dx)));
+    const auto l0 =
+        std::max(lattice.l_min, static_cast<std::int32_t>(std::ceil((cy - r_out) / lattice.dx)));
+    const auto l1 =
+        std::min(lattice.l_max, static_cast<std::int32_t>(std::floor((cy + r_out) / lattice.dx)));
     for (std::int32_t k = k0; k <= k1; ++k) {
       for (std::int32_t l = l0; l <= l1; ++l) {
         const double ex = lattice.X(k) - cx;

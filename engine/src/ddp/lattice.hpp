@@ -28,8 +28,8 @@ struct LatticePose {
 struct Lattice {
   double dx = 0.1;  ///< m (Δx = Δy)
   int n_headings = 31;
-  double heading_step = 0.0;  ///< 2π/N_h, rad
-  std::array<double, 4> region{};  ///< x_min, x_max, y_min, y_max (m)
+  double heading_step = 0.0;                                  ///< 2π/N_h, rad
+  std::array<double, 4> region{};                             ///< x_min, x_max, y_min, y_max (m)
   std::int32_t k_min = 0, k_max = -1, l_min = 0, l_max = -1;  ///< lattice indices in the region
 
   [[nodiscard]] double X(std::int32_t k) const { return k * dx; }
@@ -63,8 +63,8 @@ BaseRules MakeBaseRules(const Problem& problem);
 /// The move from (x0, y0, h0) to (x1, y1, h1) in dt (problem.md §4 items 8, 9). With rolling off
 /// the base is holonomic (any translation and rotation together); with base_limits off there is
 /// no speed or turn-rate bound.
-BaseMove EvaluateMove(const BaseRules& rules, double x0, double y0, double h0, double x1,
-                      double y1, double h1, double dt);
+BaseMove EvaluateMove(const BaseRules& rules, double x0, double y0, double h0, double x1, double y1,
+                      double h1, double dt);
 
 /// One entry of the stencil into a target heading: the source pose is
 /// (k - dk, l - dl, m_src) for a target (k, l, m_dst).

@@ -53,13 +53,13 @@ struct Layer {
   int waypoint = 0;
   LayerPoses poses;
   // Per node:
-  std::vector<std::int32_t> pose;    ///< pose index
-  std::vector<std::uint8_t> branch;  ///< IK branch id
+  std::vector<std::int32_t> pose;                     ///< pose index
+  std::vector<std::uint8_t> branch;                   ///< IK branch id
   std::array<std::vector<double>, kern::kArmDof> q;   ///< joint values, rad
   std::array<std::vector<double>, kern::kArmDof> qd;  ///< arm velocity into the node, rad/s
-  std::vector<double> base_speed;  ///< path speed into the node, m/s
-  std::vector<double> base_rate;   ///< heading rate into the node, rad/s
-  std::vector<double> node_cost;   ///< σ·ζ_TV·w_i
+  std::vector<double> base_speed;                     ///< path speed into the node, m/s
+  std::vector<double> base_rate;                      ///< heading rate into the node, rad/s
+  std::vector<double> node_cost;                      ///< σ·ζ_TV·w_i
   std::vector<double> best;        ///< optimal cost to here (kUnreachable if none)
   std::vector<std::int32_t> pred;  ///< predecessor node in the previous layer, or -1
   [[nodiscard]] int size() const { return static_cast<int>(pose.size()); }

@@ -82,8 +82,7 @@ bool NodeChecks::ArmEnvironmentCollides(const std::array<Eigen::Vector3d, 6>& p_
   return !impl_->collision.ArmEnvironmentFree(p_W, &data.impl->collision);
 }
 
-bool NodeChecks::ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W,
-                            NodeCheckData& data) const {
+bool NodeChecks::ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W, NodeCheckData& data) const {
   return !impl_->collision.ArmShadowFree(p_W, &data.impl->collision);
 }
 

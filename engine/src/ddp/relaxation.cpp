@@ -60,8 +60,7 @@ std::int64_t RelaxPosePair(const IntervalRules& r, const Layer& src, int sp, con
           ok = false;
           break;
         }
-        if (r.acceleration &&
-            !Meets(std::abs(d * inv_dt - src.qd[j][s]), r.a_max[j] * r.dt_bar)) {
+        if (r.acceleration && !Meets(std::abs(d * inv_dt - src.qd[j][s]), r.a_max[j] * r.dt_bar)) {
           ok = false;
           break;
         }
@@ -105,8 +104,8 @@ void StoreBest(const IntervalRules& r, const Layer& src, int tp, const TargetBes
 bool PairAllowed(const IntervalRules& r, const NodeChecks& checks, const Layer& src, int sp,
                  const Layer& dst, int tp, BaseMotionKind kind) {
   if (!r.forbidden_path || kind == BaseMotionKind::kStay) return true;
-  return !checks.PathForbidden(src.poses.x[sp], src.poses.y[sp], src.poses.h[sp],
-                               dst.poses.x[tp], dst.poses.y[tp], dst.poses.h[tp]);
+  return !checks.PathForbidden(src.poses.x[sp], src.poses.y[sp], src.poses.h[sp], dst.poses.x[tp],
+                               dst.poses.y[tp], dst.poses.h[tp]);
 }
 
 // Evaluates every source pose against target pose tp with EvaluateMove (off-lattice poses,
@@ -129,8 +128,7 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
 
 RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Lattice& lattice,
                  const Layer& src, const PoseGrid& src_grid, const NodeChecks& checks,
-                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch,
-                 Layer* dst) {
+                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch, Layer* dst) {
   (void)lattice;
   const int n_tp = dst->poses.size();
   scratch->pose_transitions.assign(static_cast<std::size_t>(n_tp), 0);

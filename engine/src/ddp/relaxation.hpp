@@ -25,11 +25,11 @@ struct IntervalRules {
   bool acceleration = false;       ///< arm acceleration limits apply to this interval
   bool base_acceleration = false;  ///< base acceleration limits apply to this interval
   bool forbidden_path = true;      ///< check the base path between the poses
-  std::array<double, 7> v_lim{};   ///< |Δq_j| ≤ v_lim_j (already multiplied by Δt and rounded up)
-  std::array<double, 7> a_max{};   ///< rad/s²
-  double base_a_max = 0.0;         ///< m/s²
-  double base_alpha_max = 0.0;     ///< rad/s²
-  BaseRules base;                  ///< for off-lattice poses and the dense stencil
+  std::array<double, 7> v_lim{};  ///< |Δq_j| ≤ v_lim_j (already multiplied by Δt and rounded up)
+  std::array<double, 7> a_max{};  ///< rad/s²
+  double base_a_max = 0.0;        ///< m/s²
+  double base_alpha_max = 0.0;    ///< rad/s²
+  BaseRules base;                 ///< for off-lattice poses and the dense stencil
 };
 
 struct RelaxStats {
@@ -44,8 +44,7 @@ struct RelaxScratch {
 /// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
 RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Lattice& lattice,
                  const Layer& src, const PoseGrid& src_grid, const NodeChecks& checks,
-                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch,
-                 Layer* dst);
+                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch, Layer* dst);
 
 /// The serial reference of Relax: every source node against every target node with
 /// EvaluateMove, no stencil, no grid (tests compare the two).

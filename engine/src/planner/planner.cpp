@@ -5,10 +5,10 @@
 #include <chrono>
 #include <sstream>
 
+#include "check/checker.hpp"
 #include "ddp/ddp_solver.hpp"
 #include "ddp/lattice_estimate.hpp"
 #include "ddp/node_checks.hpp"
-#include "check/checker.hpp"
 #include "planner/linear_sampling.hpp"
 #include "smoothing/smoothing.hpp"
 
@@ -19,8 +19,8 @@ using Clock = std::chrono::steady_clock;
 
 std::string MemoryMessage(const LatticeEstimate& e, std::int64_t budget) {
   std::ostringstream os;
-  os << "planner.lattice: the DDP needs an estimated " << e.peak_bytes / (1024 * 1024)
-     << " MiB (" << e.candidate_poses << " candidate poses, " << e.nodes_upper_bound
+  os << "planner.lattice: the DDP needs an estimated " << e.peak_bytes / (1024 * 1024) << " MiB ("
+     << e.candidate_poses << " candidate poses, " << e.nodes_upper_bound
      << " nodes at most) but the memory budget is " << budget / (1024 * 1024)
      << " MiB (planner.memory_budget_mb)";
   return os.str();
@@ -48,8 +48,8 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
   DdpControls dc;
   dc.threads = threads;
   if (limit > 0.0) {
-    dc.deadline = t_start + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(limit));
+    dc.deadline =
+        t_start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
   }
   dc.cancel = controls.cancel;
   const bool smoothing = problem.planner.smoothing.enabled;
@@ -81,8 +81,9 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
     sc.threads = threads;
     sc.cancel = controls.cancel;
     sc.time_limit_s =
-        limit > 0.0 ? std::max(0.0, limit - std::chrono::duration<double>(t_smooth - t_start).count())
-                    : 1e9;
+        limit > 0.0
+            ? std::max(0.0, limit - std::chrono::duration<double>(t_smooth - t_start).count())
+            : 1e9;
     if (controls.progress) {
       sc.progress = [&](double f) { return controls.progress(ddp_share + 0.25 * f); };
     }

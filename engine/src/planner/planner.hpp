@@ -13,8 +13,8 @@ namespace owb {
 
 /// Run-time controls that are not part of the scenario.
 struct PlanControls {
-  int threads = -1;             ///< worker threads; -1: the scenario's planner.threads (0 = all)
-  double time_limit_s = -1.0;   ///< s; < 0: the scenario's planner.time_limit_s
+  int threads = -1;            ///< worker threads; -1: the scenario's planner.threads (0 = all)
+  double time_limit_s = -1.0;  ///< s; < 0: the scenario's planner.time_limit_s
   /// Called with the fraction of work done in [0, 1], at least once per DP layer and per
   /// smoothing iteration, from the calling thread; return false to cancel.
   std::function<bool(double fraction)> progress;

@@ -18,10 +18,10 @@ namespace owb {
 
 /// One task waypoint: TCP pose X_WE at time t, and the fixed value of joint a3.
 struct Waypoint {
-  double t = 0.0;                                    ///< s
-  Eigen::Vector3d p = Eigen::Vector3d::Zero();       ///< TCP position in W, m
+  double t = 0.0;                                            ///< s
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();               ///< TCP position in W, m
   Eigen::Quaterniond quat = Eigen::Quaterniond::Identity();  ///< TCP orientation (unit)
-  double q3 = 0.0;                                   ///< rad
+  double q3 = 0.0;                                           ///< rad
   [[nodiscard]] Eigen::Isometry3d Pose() const;
 };
 
@@ -129,16 +129,16 @@ struct PlannerSettings {
   bool allow_reverse = true;
   std::optional<double> rolling_tolerance;  ///< m; default xy_step / 2
   Footprint footprint = Footprint::kPoint;
-  double collision_margin = 0.02;    ///< m
-  double joint_limit_margin = 0.0;   ///< rad
+  double collision_margin = 0.02;   ///< m
+  double joint_limit_margin = 0.0;  ///< rad
   bool shadow_ignore_tool = false;
   bool base_acceleration = false;
   ConstraintSwitches constraints;
   SmoothingSettings smoothing;
-  double output_rate_hz = 10.0;  ///< Hz
-  int threads = 0;               ///< 0: all cores
-  double time_limit_s = 60.0;    ///< s
-  double memory_budget_mb = 0.0; ///< MiB; 0: half the physical memory
+  double output_rate_hz = 10.0;   ///< Hz
+  int threads = 0;                ///< 0: all cores
+  double time_limit_s = 60.0;     ///< s
+  double memory_budget_mb = 0.0;  ///< MiB; 0: half the physical memory
 
   [[nodiscard]] double RollingTolerance() const {
     return rolling_tolerance ? *rolling_tolerance : lattice.xy_step / 2.0;

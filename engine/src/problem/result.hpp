@@ -43,11 +43,11 @@ struct Trajectory {
 };
 
 struct DdpResult {
-  Trajectory trajectory;              ///< one sample per waypoint
-  std::vector<int> ik_branch;         ///< per waypoint
+  Trajectory trajectory;                    ///< one sample per waypoint
+  std::vector<int> ik_branch;               ///< per waypoint
   std::vector<BaseMotionKind> base_motion;  ///< per waypoint (kStart first)
-  Cost cost;                          ///< discrete (rectangle rule), problem.md §5
-  Cost cost_continuous;               ///< linear interpolation, Gauss–Legendre
+  Cost cost;                                ///< discrete (rectangle rule), problem.md §5
+  Cost cost_continuous;                     ///< linear interpolation, Gauss–Legendre
 };
 
 struct SolverInfo {
@@ -92,8 +92,8 @@ struct LayerDiagnostics {
 
 struct Diagnostics {
   std::vector<LayerDiagnostics> layers;
-  int first_dead_waypoint = -1;  ///< first waypoint with no feasible or reachable node, or -1
-  std::string dead_reason;       ///< e.g. "no feasible node: 812 no_ik, 40 joint_limits"
+  int first_dead_waypoint = -1;    ///< first waypoint with no feasible or reachable node, or -1
+  std::string dead_reason;         ///< e.g. "no feasible node: 812 no_ik, 40 joint_limits"
   std::vector<std::string> notes;  ///< e.g. "sun below the horizon: shadow constraint skipped"
 };
 
@@ -118,7 +118,7 @@ struct PlanResult {
   std::string scenario;  ///< scenario name
   PlanStatus status = PlanStatus::kInfeasible;
   std::string message;
-  bool has_ddp = false;       ///< ddp present (status optimal or ddp_only)
+  bool has_ddp = false;  ///< ddp present (status optimal or ddp_only)
   DdpResult ddp;
   bool has_smoothed = false;  ///< smoothed present
   SmoothedResult smoothed;

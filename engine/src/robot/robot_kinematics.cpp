@@ -12,9 +12,7 @@ Eigen::Isometry3d BasePose(double x, double y, double h) {
 }
 
 namespace {
-kern::ArmQ ArmPart(const Q& q) {
-  return {q[3], q[4], q[5], q[6], q[7], q[8], q[9]};
-}
+kern::ArmQ ArmPart(const Q& q) { return {q[3], q[4], q[5], q[6], q[7], q[8], q[9]}; }
 }  // namespace
 
 void RobotForward(const RobotModel& model, const Q& q, RobotPoints* out) {

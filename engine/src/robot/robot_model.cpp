@@ -83,8 +83,8 @@ std::string RobotModel::Validate() const {
   std::ostringstream err;
   // The closed-form IK of robot.md needs the iiwa structure: no link lengths, offsets only on
   // the odd joints, twists (-,+,+,-,-,+,0)·π/2 and no joint-angle offsets.
-  constexpr std::array<double, kern::kArmDof> kAlpha = {-kPi / 2, kPi / 2,  kPi / 2, -kPi / 2,
-                                                       -kPi / 2, kPi / 2, 0.0};
+  constexpr std::array<double, kern::kArmDof> kAlpha = {-kPi / 2, kPi / 2, kPi / 2, -kPi / 2,
+                                                        -kPi / 2, kPi / 2, 0.0};
   for (int j = 0; j < kern::kArmDof; ++j) {
     const DhRow& r = dh[j];
     const bool even = (j % 2) == 1;  // joints 2, 4, 6
@@ -122,9 +122,8 @@ std::string RobotModel::Validate() const {
 RobotModel MakeAnalog1Iiwa14() {
   RobotModel m;
   m.id = "analog1_iiwa14";
-  m.joint_names = {"base_x", "base_y", "base_heading", "a1", "a2",
-                   "a3",     "a4",     "a5",           "a6", "a7"};
-  m.dh = {DhRow{0.0, -kPi / 2, 0.36}, DhRow{0.0, kPi / 2, 0.0},  DhRow{0.0, kPi / 2, 0.42},
+  m.joint_names = {"base_x", "base_y", "base_heading", "a1", "a2", "a3", "a4", "a5", "a6", "a7"};
+  m.dh = {DhRow{0.0, -kPi / 2, 0.36}, DhRow{0.0, kPi / 2, 0.0},   DhRow{0.0, kPi / 2, 0.42},
           DhRow{0.0, -kPi / 2, 0.0},  DhRow{0.0, -kPi / 2, 0.40}, DhRow{0.0, kPi / 2, 0.0},
           DhRow{0.0, 0.0, 0.126}};
   constexpr std::array<double, kern::kArmDof> kLimitDeg = {170, 120, 170, 120, 170, 120, 175};
@@ -167,8 +166,8 @@ RobotModel MakeAnalog1Iiwa14() {
   for (const char* a : {"forearm", "wrist_centre", "wrist", "tool"}) pair(a, "link01");
   pair("tool", "upper_arm");
   for (const char* a : {"upper_arm", "elbow", "forearm", "wrist_centre", "wrist", "tool"}) {
-    for (const char* r : {"chassis", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr", "mast",
-                          "camera_head"}) {
+    for (const char* r :
+         {"chassis", "wheel_fl", "wheel_fr", "wheel_rl", "wheel_rr", "mast", "camera_head"}) {
       pair(a, r);
     }
   }

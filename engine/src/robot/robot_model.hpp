@@ -44,9 +44,9 @@ struct BaseLimits {
 /// The navigation camera: pose in B (x axis = optical axis) and pinhole optics for image plots.
 struct CameraModel {
   Eigen::Isometry3d X_BC = Eigen::Isometry3d::Identity();
-  double focal_length = 0.008;   ///< m
-  double sensor_width = 0.0064;  ///< m
-  double sensor_height = 0.0048; ///< m
+  double focal_length = 0.008;    ///< m
+  double sensor_width = 0.0064;   ///< m
+  double sensor_height = 0.0048;  ///< m
 };
 
 /// Axis-aligned rover envelope in B (footprint "rectangle").
@@ -76,14 +76,14 @@ struct Body {
   Eigen::Vector3d p1_B = Eigen::Vector3d::Zero();
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Matrix3d R_B = Eigen::Matrix3d::Identity();
-  double radius = 0.0;       ///< m (sphere, capsule, cylinder)
-  bool vs_ground = false;    ///< checked against the ground plane z = 0
-  bool is_tool = false;      ///< the sampling tool (ground exemption, shadow_ignore_tool)
+  double radius = 0.0;     ///< m (sphere, capsule, cylinder)
+  bool vs_ground = false;  ///< checked against the ground plane z = 0
+  bool is_tool = false;    ///< the sampling tool (ground exemption, shadow_ignore_tool)
 };
 
 struct RobotModel {
-  std::string id;                          ///< e.g. "analog1_iiwa14"
-  std::array<std::string, 10> joint_names; ///< base_x base_y base_heading a1..a7
+  std::string id;                           ///< e.g. "analog1_iiwa14"
+  std::array<std::string, 10> joint_names;  ///< base_x base_y base_heading a1..a7
   std::array<DhRow, kern::kArmDof> dh{};
   std::array<ArmJointLimits, kern::kArmDof> joints{};
   double tool_length = 0.15;  ///< TCP = flange + tool_length along flange z, m (the tool's
