@@ -83,6 +83,9 @@ int SolveIkFixedQ3(const SrsArm& arm, const Eigen::Matrix3d& R_MF, const Eigen::
                    double q3, bool filter_limits, IkSolutions* out,
                    const IkSingularChoice& singular = {});
 
+/// problem.md's comparison rule: v meets an upper limit L when v ≤ L·(1 + 1e-9) + 1e-12.
+constexpr bool MeetsLimit(double v, double limit) { return v <= limit * (1.0 + 1e-9) + 1e-12; }
+
 /// Wraps an angle to (-π, π].
 double WrapAngle(double a);
 

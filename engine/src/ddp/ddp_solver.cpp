@@ -89,13 +89,8 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   std::vector<Layer> layers(static_cast<std::size_t>(n_wp));
   PoseGrid src_grid;
 
-  auto stopped = [&]() -> bool {
-    if (stop.StopRequested()) return true;
-    return false;
-  };
-
   for (int i = 0; i < n_wp; ++i) {
-    if (stopped()) break;
+    if (stop.StopRequested()) break;
     LayerSpec spec;
     spec.waypoint = i;
     spec.last = i == n_wp - 1;
@@ -123,13 +118,13 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
         it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt)).first;
       }
       src_grid.Build(layers[i - 1].poses, lattice.n_headings);
-      const RelaxStats rs = Relax(rules, it->second, lattice, layers[i - 1], src_grid, checks, exec,
-                                  stop, &relax_scratch, &layer);
+      const RelaxStats rs = Relax(rules, it->second, layers[i - 1], src_grid, checks, exec, stop,
+                                  &relax_scratch, &layer);
       out.stats.transitions += rs.transitions;
       layers[i - 1].ReleaseHeavy();
       out.stats.time_s.relaxation += Seconds(t2, Clock::now());
     }
-    if (stopped()) break;
+    if (stop.StopRequested()) break;
     for (int n = 0; n < layer.size(); ++n) diag.reachable += layer.best[n] < kUnreachable ? 1 : 0;
     out.diagnostics.layers.push_back(diag);
     if (diag.reachable == 0 && out.diagnostics.first_dead_waypoint < 0) {

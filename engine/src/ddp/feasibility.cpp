@@ -5,6 +5,7 @@
 
 #include "cost/trajectory_cost.hpp"
 #include "kernels/ik_batch.hpp"
+#include "robot/robot_kinematics.hpp"
 
 namespace owb {
 namespace {
@@ -122,12 +123,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
         counts[kForbidden] += n_alive;
         continue;
       }
-      const Eigen::Isometry3d X_WB = [&] {
-        Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-        X.linear() = Eigen::AngleAxisd(s->h[p], Eigen::Vector3d::UnitZ()).matrix();
-        X.translation() = Eigen::Vector3d(s->x[p], s->y[p], 0.0);
-        return X;
-      }();
+      const Eigen::Isometry3d X_WB = BasePose(s->x[p], s->y[p], s->h[p]);
       const Eigen::Isometry3d X_WM = X_WB * X_BM;
       for (int k = 0; k < n; ++k) {
         if (!alive[k]) continue;

@@ -13,9 +13,6 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// problem.md: v meets a limit L when v ≤ L·(1 + 1e-9) + 1e-12.
-bool Meets(double v, double limit) { return v <= limit * (1.0 + 1e-9) + 1e-12; }
-
 // Displacements below this are "no motion" (lattice moves are exact; off-lattice start and
 // goal poses are not).
 constexpr double kZeroMotion = 1e-12;
@@ -82,12 +79,12 @@ BaseMove EvaluateMove(const BaseRules& rules, double x0, double y0, double h0, d
     const double s = std::sin(h_ref);
     const double along = c * mv.dx + s * mv.dy;
     const double lateral = -s * mv.dx + c * mv.dy;
-    if (!Meets(std::abs(lateral), rules.rolling_tolerance)) return mv;
+    if (!kern::MeetsLimit(std::abs(lateral), rules.rolling_tolerance)) return mv;
     if (!rules.allow_reverse && along < -1e-12) return mv;
   }
   if (rules.base_limits) {
-    if (!Meets(mv.path_length / dt, rules.v_max)) return mv;
-    if (!Meets(std::abs(mv.dh) / dt, rules.omega_max)) return mv;
+    if (!kern::MeetsLimit(mv.path_length / dt, rules.v_max)) return mv;
+    if (!kern::MeetsLimit(std::abs(mv.dh) / dt, rules.omega_max)) return mv;
   }
   mv.snv = (mv.dx * mv.dx + mv.dy * mv.dy + mv.dh * mv.dh) / dt;
   mv.admissible = true;

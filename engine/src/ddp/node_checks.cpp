@@ -2,6 +2,7 @@
 
 #include "collision/collision_model.hpp"
 #include "forbidden/forbidden_map.hpp"
+#include "robot/robot_kinematics.hpp"
 
 namespace owb {
 
@@ -60,9 +61,7 @@ PoseVerdict NodeChecks::CheckPose(double x, double y, double h, bool last_waypoi
     v.forbidden = impl_->forbidden.PoseForbidden(impl_->footprint, impl_->envelope, x, y, h);
     if (v.forbidden) return v;  // its nodes are counted under forbidden_area
   }
-  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  X_WB.linear() = Eigen::AngleAxisd(h, Eigen::Vector3d::UnitZ()).matrix();
-  X_WB.translation() = Eigen::Vector3d(x, y, 0.0);
+  const Eigen::Isometry3d X_WB = BasePose(x, y, h);
   if (impl_->environment_on) {
     v.environment_hit = !impl_->collision.RoverEnvironmentFree(X_WB, &data.impl->collision);
   }

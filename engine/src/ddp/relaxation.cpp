@@ -3,12 +3,12 @@
 
 #include <cmath>
 
+#include "kernels/arm_kinematics.hpp"
+
 namespace owb {
 namespace {
 
 constexpr int kTargetPoseGrain = 16;
-
-bool Meets(double v, double limit) { return v <= limit * (1.0 + 1e-9) + 1e-12; }
 
 /// The base part of one pose pair, from the stencil or evaluated directly.
 struct PairBase {
@@ -44,8 +44,8 @@ std::int64_t RelaxPosePair(const IntervalRules& r, const Layer& src, int sp, con
     const double from = src.best[s];
     if (from == kUnreachable) continue;
     if (r.base_acceleration) {
-      if (!Meets(std::abs(base.speed - src.base_speed[s]), r.base_a_max * r.dt_bar) ||
-          !Meets(std::abs(base.rate - src.base_rate[s]), r.base_alpha_max * r.dt_bar)) {
+      if (!kern::MeetsLimit(std::abs(base.speed - src.base_speed[s]), r.base_a_max * r.dt_bar) ||
+          !kern::MeetsLimit(std::abs(base.rate - src.base_rate[s]), r.base_alpha_max * r.dt_bar)) {
         evaluated += t1 - t0;
         continue;
       }
@@ -60,7 +60,8 @@ std::int64_t RelaxPosePair(const IntervalRules& r, const Layer& src, int sp, con
           ok = false;
           break;
         }
-        if (r.acceleration && !Meets(std::abs(d * inv_dt - src.qd[j][s]), r.a_max[j] * r.dt_bar)) {
+        if (r.acceleration &&
+            !kern::MeetsLimit(std::abs(d * inv_dt - src.qd[j][s]), r.a_max[j] * r.dt_bar)) {
           ok = false;
           break;
         }
@@ -126,10 +127,9 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
 
 }  // namespace
 
-RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Lattice& lattice,
-                 const Layer& src, const PoseGrid& src_grid, const NodeChecks& checks,
-                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch, Layer* dst) {
-  (void)lattice;
+RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer& src,
+                 const PoseGrid& src_grid, const NodeChecks& checks, const Executor& exec,
+                 const StopToken& stop, RelaxScratch* scratch, Layer* dst) {
   const int n_tp = dst->poses.size();
   scratch->pose_transitions.assign(static_cast<std::size_t>(n_tp), 0);
   bool src_off_lattice = false;

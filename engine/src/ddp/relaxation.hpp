@@ -42,9 +42,9 @@ struct RelaxScratch {
 };
 
 /// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
-RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Lattice& lattice,
-                 const Layer& src, const PoseGrid& src_grid, const NodeChecks& checks,
-                 const Executor& exec, const StopToken& stop, RelaxScratch* scratch, Layer* dst);
+RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer& src,
+                 const PoseGrid& src_grid, const NodeChecks& checks, const Executor& exec,
+                 const StopToken& stop, RelaxScratch* scratch, Layer* dst);
 
 /// The serial reference of Relax: every source node against every target node with
 /// EvaluateMove, no stencil, no grid (tests compare the two).
