@@ -15,6 +15,17 @@ option(OWB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OWB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(OWB_WERROR "Treat warnings as errors" OFF)
 option(OWB_NATIVE "Tune for this machine (-march=native)" OFF)
+option(OWB_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache only shortens rebuilds (several build trees of one checkout share its objects); the build
+# never needs it.
+if(OWB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(OWB_CCACHE_PROGRAM ccache)
+  if(OWB_CCACHE_PROGRAM)
+    set(CMAKE_C_COMPILER_LAUNCHER ${OWB_CCACHE_PROGRAM})
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${OWB_CCACHE_PROGRAM})
+  endif()
+endif()
 
 # The paths every part of the build agrees on: the shared/ folder beside the checkout (spec,
 # robot meshes) is only read by tests; the planner itself never needs it.
