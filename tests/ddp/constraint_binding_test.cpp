@@ -1,25 +1,23 @@
-// Every constraint of analog1_paper that scenarios.md names is binding: planned with it
-// switched off, the plan violates it; with it on, the plan meets it. Judged by the independent
-// checker (engine/src/check), which shares no constraint code with the planner.
+// Every constraint is binding: planned with it switched off, the DDP plan violates it; with it
+// on, the plan meets it and the optimum is higher. Judged by the independent checker
+// (engine/src/check), which shares no constraint code with the planner. On analog1_paper for
+// the constraints the paper's task makes binding (forbidden areas, shadow, environment and self
+// collision, joint limits, rolling); on one small scenario per constraint (scenarios/bind_*,
+// tools/make_scenarios/make_small_scenarios.py) for all of them, including arm velocity and
+// acceleration and the base limits, which analog1_paper does not bind (docs/ddp.md).
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "check/checker.hpp"
 #include "ddp/ddp_solver.hpp"
 #include "ddp/node_checks.hpp"
-#include "io/scenario_reader.hpp"
+#include "tiny_problems.hpp"
 
 namespace owb {
 namespace {
-
-Problem LoadScenario(const std::string& name) {
-  Problem p;
-  std::string error;
-  const std::string path = std::string(OWB_SOURCE_DIR) + "/scenarios/" + name + "/scenario.json";
-  EXPECT_TRUE(ReadScenarioFile(path, &p, &error)) << error;
-  return p;
-}
 
 DdpOutcome PlanDdp(const Problem& p) {
   const NodeChecks checks(p);
@@ -39,37 +37,87 @@ RowStatus Judge(const Problem& reference, const DdpOutcome& plan, const std::str
 }
 
 struct Binding {
+  const char* scenario;
   const char* name;
   bool ConstraintSwitches::*flag;
-  const char* row;
+  std::vector<const char*> rows;  ///< checker rows that the constraint governs
 };
 
-class Analog1Binding : public testing::TestWithParam<Binding> {};
+// The plan of a scenario with every constraint on, computed once per scenario.
+const DdpOutcome& PlanAllOn(const std::string& scenario, const Problem& full) {
+  static std::map<std::string, DdpOutcome> plans;
+  auto it = plans.find(scenario);
+  if (it == plans.end()) it = plans.emplace(scenario, PlanDdp(full)).first;
+  return it->second;
+}
 
-TEST_P(Analog1Binding, OffViolatesOnMeets) {
+class ConstraintBinding : public testing::TestWithParam<Binding> {};
+
+TEST_P(ConstraintBinding, OffViolatesOnMeets) {
   const Binding b = GetParam();
-  const Problem full = LoadScenario("analog1_paper");
-  const DdpOutcome on = PlanDdp(full);
+  const Problem full = test::LoadScenario(b.scenario);
+  const DdpOutcome& on = PlanAllOn(b.scenario, full);
   ASSERT_EQ(on.status, PlanStatus::kOptimal) << on.message;
-  EXPECT_EQ(Judge(full, on, b.row), RowStatus::kPass) << b.name << " on";
+  for (const char* row : b.rows) {
+    EXPECT_EQ(Judge(full, on, row), RowStatus::kPass) << b.name << " on: " << row;
+  }
 
   Problem relaxed = full;
   relaxed.planner.constraints.*(b.flag) = false;
   const DdpOutcome off = PlanDdp(relaxed);
   ASSERT_EQ(off.status, PlanStatus::kOptimal) << off.message;
-  EXPECT_EQ(Judge(full, off, b.row), RowStatus::kFail)
-      << b.name << " off: the plan should cross it";
+  for (const char* row : b.rows) {
+    EXPECT_EQ(Judge(full, off, row), RowStatus::kFail)
+        << b.name << " off: the plan should break " << row;
+  }
   EXPECT_LT(off.dp_cost, on.dp_cost) << "switching a binding constraint off lowers the optimum";
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenario, Analog1Binding,
-    testing::Values(Binding{"forbidden_areas", &ConstraintSwitches::forbidden_areas,
-                            "forbidden_area"},
-                    Binding{"shadow", &ConstraintSwitches::shadow, "shadow"},
-                    Binding{"environment_collision", &ConstraintSwitches::environment_collision,
-                            "environment_collision"}),
-    [](const testing::TestParamInfo<Binding>& i) { return std::string(i.param.name); });
+// The small scenarios are built for one constraint each: with every constraint on, their plan
+// passes the whole checker (waypoints, limits, collisions on the dense samples), not only the
+// constraint's own row.
+class SmallBindingScenario : public testing::TestWithParam<Binding> {};
+
+TEST_P(SmallBindingScenario, PlanWithEverythingOnPassesTheChecker) {
+  const Binding b = GetParam();
+  const Problem full = test::LoadScenario(b.scenario);
+  const DdpOutcome& on = PlanAllOn(b.scenario, full);
+  ASSERT_EQ(on.status, PlanStatus::kOptimal) << on.message;
+  CheckOptions o;
+  o.kind = TrajectoryKind::kDdp;
+  const CheckReport r = AnalyzeTrajectory(full, on.result.trajectory, o);
+  EXPECT_EQ(r.verdict.verdict, "pass") << FormatCheckReport(r, b.scenario);
+}
+
+using C = ConstraintSwitches;
+
+const Binding kAnalog1[] = {
+    {"analog1_paper", "forbidden_areas", &C::forbidden_areas, {"forbidden_area"}},
+    {"analog1_paper", "shadow", &C::shadow, {"shadow"}},
+    {"analog1_paper",
+     "environment_collision",
+     &C::environment_collision,
+     {"environment_collision"}},
+    {"analog1_paper", "self_collision", &C::self_collision, {"self_collision"}},
+    {"analog1_paper", "joint_limits", &C::joint_limits, {"joint_position"}},
+    {"analog1_paper", "rolling", &C::rolling, {"rolling_lateral", "rolling_turn_in_place"}},
+};
+
+const Binding kSmall[] = {
+    {"bind_joint_limits", "joint_limits", &C::joint_limits, {"joint_position"}},
+    {"bind_self_collision", "self_collision", &C::self_collision, {"self_collision"}},
+    {"bind_velocity", "velocity", &C::velocity, {"joint_velocity"}},
+    {"bind_acceleration", "acceleration", &C::acceleration, {"joint_acceleration"}},
+    {"bind_base_speed", "base_speed", &C::base_limits, {"base_speed"}},
+    {"bind_turn_rate", "turn_rate", &C::base_limits, {"base_heading_rate"}},
+    {"bind_rolling", "rolling", &C::rolling, {"rolling_lateral", "rolling_turn_in_place"}},
+};
+
+std::string Name(const testing::TestParamInfo<Binding>& i) { return std::string(i.param.name); }
+
+INSTANTIATE_TEST_SUITE_P(Analog1, ConstraintBinding, testing::ValuesIn(kAnalog1), Name);
+INSTANTIATE_TEST_SUITE_P(Small, ConstraintBinding, testing::ValuesIn(kSmall), Name);
+INSTANTIATE_TEST_SUITE_P(Small, SmallBindingScenario, testing::ValuesIn(kSmall), Name);
 
 }  // namespace
 }  // namespace owb

@@ -1,12 +1,27 @@
-// Small problems built in code for the DP tests: a few waypoints, coarse lattices.
+// Small problems built in code for the DP tests: a few waypoints, coarse lattices; and the
+// scenarios of scenarios/ by name.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <numbers>
+#include <string>
+
+#include "io/scenario_reader.hpp"
 
 #include "problem/problem.hpp"
 #include "robot/robot_model.hpp"
 
 namespace owb::test {
+
+/// scenarios/<name>/scenario.json, read (a failure is a test failure).
+inline Problem LoadScenario(const std::string& name) {
+  Problem p;
+  std::string error;
+  const std::string path = std::string(OWB_SOURCE_DIR) + "/scenarios/" + name + "/scenario.json";
+  EXPECT_TRUE(ReadScenarioFile(path, &p, &error)) << error;
+  return p;
+}
 
 /// A straight TCP line along +x at height z, tool pointing down, q3 = 0, at the given times.
 inline Problem TinyLine(const std::vector<double>& times, double step_x = 0.1, double z = 0.6) {

@@ -35,7 +35,10 @@ def yaw_quat_down(yaw):
 
 
 def base(name, readme, waypoints, **sections):
-    doc = {"format": "optiwb-scenario/1", "name": name, "task": {"waypoints": waypoints}}
+    doc = {"format": "optiwb-scenario/1", "name": name}
+    if "robot" in sections:
+        doc["robot"] = {"model": "analog1_iiwa14", "overrides": sections.pop("robot")}
+    doc["task"] = {"waypoints": waypoints}
     if "start_base" in sections:
         doc["task"]["start_base"] = sections.pop("start_base")
     if "environment" in sections:
@@ -129,6 +132,98 @@ def scenarios():
         [wp(0, (1.0, 0.0, 0.8)), wp(1.5, (1.2, 0.0, 0.8))],
         start_base=[0.0, 0.0, 0.0],
         planner={"lattice": dict(TINY_LATTICE, region=tiny_region), "smoothing": {"enabled": False}}))
+    out.extend(binding_scenarios())
+    return out
+
+
+def binding_scenarios():
+    """One scenario per constraint that analog1_paper cannot show binding (tests/ddp/
+    constraint_binding_test.cpp): planned with that constraint switched off, the DDP plan breaks
+    it; with it on, the plan meets it at a higher optimum. No target (the cost is the squared
+    joint velocities alone) unless said otherwise; smoothing off."""
+    out = []
+    start = [0.0, 0.0, 0.0]
+    small = {"xy_step": 0.1, "heading_step": 0.2}
+    # TCP fixed 0.5 m ahead of the arm mount, tool down, turning about the vertical: with the
+    # base still only a7 moves, the cheapest way.
+    def yaw_sweep(yaws):
+        return [wp(float(i), (1.0, -0.15, 0.6), quat=yaw_quat_down(a)) for i, a in enumerate(yaws)]
+    region = {"x": [-0.5, 0.5], "y": [-0.5, 0.5]}
+    out.append(base(
+        "bind_joint_limits",
+        "The TCP stays put and turns 1.2 rad about the vertical; a7 is limited to +-0.5 rad "
+        "(override). Turning the wrist alone is cheapest and leaves a7's range; with joint limits "
+        "on, the base and the other joints must share the turn.",
+        yaw_sweep([0.3 * i for i in range(5)]), start_base=start,
+        robot={"arm": {"joints": {"a7": {"q_min": -0.5, "q_max": 0.5}}}},
+        planner={"lattice": dict(small, region=region), "smoothing": {"enabled": False}}))
+    out.append(base(
+        "bind_velocity",
+        "The TCP stays put and turns about the vertical at 0.4 rad/s; a7 may turn at 0.3 rad/s "
+        "(override). Turning the wrist alone is cheapest and too fast; with velocity limits on, "
+        "the base and the other joints must share the turn.",
+        yaw_sweep([0.4 * i for i in range(5)]), start_base=start,
+        robot={"arm": {"joints": {"a7": {"v_max": 0.3}}}},
+        planner={"lattice": dict(small, region=region), "smoothing": {"enabled": False}}))
+    out.append(base(
+        "bind_acceleration",
+        "The TCP stays put and turns about the vertical in jerks (0, 0.6, 0, 0.6 rad per "
+        "second); a7 may accelerate at 0.3 rad/s^2 (override). Turning the wrist alone is "
+        "cheapest and accelerates at 0.6 rad/s^2.",
+        yaw_sweep([0.0, 0.0, 0.6, 0.6, 1.2, 1.2]), start_base=start,
+        robot={"arm": {"joints": {"a7": {"a_max": 0.3}}}},
+        planner={"lattice": dict(small, region=region), "smoothing": {"enabled": False}}))
+    # The camera (0.40, 0.25, 1.20 in B, pitched 30 deg down) sees the target dead ahead on its
+    # optical axis from the base pose (0, 0, 0): 1.2/tan 30 deg = 2.078 m ahead of it. From
+    # there the TCP, kept at (0, -0.15, 0.6), is above the rover's deck, the tool 0.05 m from it.
+    out.append(base(
+        "bind_self_collision",
+        "The TCP stays at (0, -0.15, 0.6), tool down; the base pose with the perfect view of the "
+        "target (sigma 0.95) puts it above the rover's own deck, the tool within the collision "
+        "margin of the chassis. With self collision on, the base must stand elsewhere.",
+        [wp(float(i), (0.0, -0.15, 0.6)) for i in range(3)],
+        environment={"target": {"p": [r(0.4 + 1.2 / math.tan(math.radians(30.0))), 0.25, 0.0]}},
+        planner={"lattice": dict(small, region={"x": [-1.2, 1.2], "y": [-1.2, 1.2]}),
+                 "smoothing": {"enabled": False}}))
+    out.append(base(
+        "bind_base_speed",
+        "A straight TCP line along x at 0.4 m/s, faster than the base (0.3 m/s): without base "
+        "limits the base follows the TCP; with them the arm must stretch. Base limits off make "
+        "the relaxation dense, hence the small region.",
+        [wp(t, (0.9 + 0.4 * t, -0.15, 0.8)) for t in range(4)], start_base=start,
+        planner={"lattice": {"xy_step": 0.1, "heading_step": 0.4,
+                             "region": {"x": [-0.1, 1.6], "y": [-0.3, 0.3]}},
+                 "smoothing": {"enabled": False}}))
+    turn = []
+    for i in range(4):
+        a = 3 * (2 * math.pi / 25) * i  # three heading steps of the 25-heading lattice
+        x, y = 1.0 * math.cos(a) + 0.15 * math.sin(a), 1.0 * math.sin(a) - 0.15 * math.cos(a)
+        turn.append(wp(float(i), (x, y, 0.8), quat=yaw_quat_down(a)))
+    out.append(base(
+        "bind_turn_rate",
+        "The TCP sweeps around the base origin at 0.754 rad/s (three heading steps per second), faster than the base may turn "
+        "(0.6 rad/s): without base limits the base turns with it; with them the arm takes the "
+        "rest.",
+        turn, start_base=start,
+        planner={"lattice": {"xy_step": 0.1, "heading_step": 0.25,
+                             "region": {"x": [-0.3, 0.3], "y": [-0.3, 0.3]}},
+                 "smoothing": {"enabled": False}}))
+    # The rotate_in_place task about a centre 0.6 m behind the base: a holonomic base would
+    # turn about that centre (translating sideways and turning at once).
+    orbit = []
+    for i in range(5):
+        a = 0.2 * i
+        c, s = math.cos(a), math.sin(a)
+        px, py = -0.6 + 1.6 * c + 0.15 * s, 1.6 * s - 0.15 * c
+        orbit.append(wp(float(i), (px, py, 0.8), quat=yaw_quat_down(a)))
+    out.append(base(
+        "bind_rolling",
+        "The TCP orbits a point 0.6 m behind the base, turning with it (0.2 rad/s): a holonomic "
+        "base would orbit too, sliding sideways while it turns; with pure rolling on it must "
+        "not.",
+        orbit, start_base=start,
+        planner={"lattice": dict(small, region={"x": [-0.7, 0.7], "y": [-0.4, 0.8]}),
+                 "smoothing": {"enabled": False}}))
     return out
 
 
