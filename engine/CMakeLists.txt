@@ -51,3 +51,6 @@ add_library(owb_engine STATIC
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl PkgConfig::IPOPT
   nlohmann_json::nlohmann_json)
+
+# The C API: the shared library liboptiwb (target owb_capi, exported as optiwb::optiwb).
+add_subdirectory(src/capi)

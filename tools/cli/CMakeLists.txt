@@ -1,4 +1,5 @@
 add_executable(optiwb main.cpp demo_command.cpp check_command.cpp check_scenario_command.cpp
   plan_command.cpp)
-target_link_libraries(optiwb PRIVATE owb_engine CLI11::CLI11 owb_warnings)
+# `plan` goes through the C API (liboptiwb); the other subcommands use the engine directly.
+target_link_libraries(optiwb PRIVATE owb_engine owb_capi CLI11::CLI11 owb_warnings)
 target_link_libraries(optiwb PRIVATE nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <exception>
+#include <mutex>
 #include <optional>
 
 #include "smoothing/smoothing_hessian.hpp"
@@ -202,6 +203,11 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
   IpoptRun run;
   const Clock::time_point t0 = Clock::now();
   try {
+    // MUMPS (sequential, through Ipopt 3.11) keeps module-global state: two Ipopt solves at once
+    // in one process abort in DMUMPS_LOAD_INIT. One solve at a time, from the application's
+    // creation to its destruction (the guard outlives `app`); waiting counts against the deadline.
+    static std::mutex ipopt_mutex;
+    const std::lock_guard<std::mutex> lock(ipopt_mutex);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& o = *app->Options();
     o.SetIntegerValue("print_level", options.print_level);
