@@ -196,6 +196,10 @@ static void TestOptionsAndSolve(const owb_problem* p) {
   o.time_limit_s = NAN;
   CHECK_STATUS(owb_solve(p, &o, &r), OWB_STATUS_INVALID_ARGUMENT);
   CHECK(r == NULL);
+  /* NULL options: the defaults (the scenario's threads and time limit) */
+  CHECK_STATUS(owb_solve(p, NULL, &r), OWB_STATUS_OK);
+  CHECK(r != NULL);
+  owb_result_destroy(r);
   owb_result_destroy(NULL);
 }
 
