@@ -1,9 +1,12 @@
 // The DDP stage on analog1_paper over lattice resolutions × threads (issue 4): nodes,
-// transitions, ns per transition (per core), time per phase, peak heap.
+// transitions, ns per transition (per core), time per phase (wall and process CPU), peak heap.
+// The load average at the start is printed in the context (the machine is shared: wall times
+// and thread scaling taken under load are unreliable; the CPU-time columns much less so).
 //   build/release/bench/ddp_benchmark --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <fstream>
 #include <string>
 
 #include "ddp/ddp_solver.hpp"
@@ -55,6 +58,14 @@ void BM_Ddp(benchmark::State& state, double xy, double heading) {
       out.stats.transitions > 0
           ? t.relaxation * 1e9 * threads / static_cast<double>(out.stats.transitions)
           : 0.0;
+  // Process CPU time of the relaxation per transition: ns per transition per core whatever
+  // the load (the wall-time column above multiplies wall time by the thread count).
+  state.counters["relax_cpu_s"] = out.cpu_s.relaxation;
+  state.counters["ns_per_trans_cpu"] =
+      out.stats.transitions > 0
+          ? out.cpu_s.relaxation * 1e9 / static_cast<double>(out.stats.transitions)
+          : 0.0;
+  state.counters["ddp_cpu_s"] = out.cpu_s.total;
   state.counters["narrow_calls"] = static_cast<double>(out.stats.narrow_phase_calls);
   state.counters["peak_MiB"] = static_cast<double>(peak) / (1024.0 * 1024.0);
   state.counters["cost"] = out.dp_cost;
@@ -79,4 +90,15 @@ BENCHMARK_CAPTURE(BM_Ddp, lattice_0p05_0p1, 0.05, 0.1)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::ifstream load("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (load >> one >> five >> fifteen) {
+    benchmark::AddCustomContext("load_average", one + " " + five + " " + fifteen);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -25,6 +25,7 @@ owb_add_test(checker_test LABELS unit SOURCES
 
 owb_add_test(ddp_test LABELS unit SOURCES
   ddp/ddp_optimality_test.cpp
+  ddp/relaxation_test.cpp
 )
 
 owb_add_test(smoothing_test LABELS unit SOURCES

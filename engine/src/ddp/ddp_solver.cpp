@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <sstream>
 
@@ -25,27 +26,8 @@ double Seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-IntervalRules MakeIntervalRules(const Problem& problem, int i) {
-  const auto& w = problem.task.waypoints;
-  const PlannerSettings& s = problem.planner;
-  IntervalRules r;
-  r.dt = w[i].t - w[i - 1].t;
-  r.dt_bar = i >= 2 ? 0.5 * (r.dt + (w[i - 1].t - w[i - 2].t)) : r.dt;
-  r.sigma = s.sigma;
-  r.velocity = s.constraints.velocity;
-  r.acceleration = s.constraints.acceleration && i >= 2;
-  r.base_acceleration = s.base_acceleration && s.constraints.base_limits && i >= 2;
-  r.forbidden_path = s.constraints.forbidden_areas;
-  for (int j = 0; j < kern::kArmDof; ++j) {
-    const double v = problem.robot.joints[j].v_max * r.dt;
-    r.v_lim[j] = v * (1.0 + 1e-9) + 1e-12;
-    r.a_max[j] = problem.robot.joints[j].a_max;
-  }
-  r.base_a_max = problem.robot.base.a_max;
-  r.base_alpha_max = problem.robot.base.alpha_max;
-  r.base = MakeBaseRules(problem);
-  return r;
-}
+// Process CPU time (every thread), s.
+double CpuNow() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
 std::string DescribeDeadLayer(const LayerDiagnostics& d, bool no_transition, int waypoint) {
   std::ostringstream os;
@@ -66,6 +48,7 @@ std::string DescribeDeadLayer(const LayerDiagnostics& d, bool no_transition, int
 
 DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpControls& controls) {
   const auto t_start = Clock::now();
+  const double c_start = CpuNow();
   DdpOutcome out;
   const int n_wp = static_cast<int>(problem.task.waypoints.size());
   const Executor exec(controls.threads);
@@ -98,14 +81,19 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     spec.weight = i == 0 ? w[1].t - w[0].t : w[i].t - w[i - 1].t;
 
     const auto t0 = Clock::now();
+    const double c0 = CpuNow();
     SetCandidates(problem, lattice, spec, &scratch);
     SolveLayerIk(problem, spec, exec, &scratch);
     const auto t1 = Clock::now();
+    const double c1 = CpuNow();
     LayerDiagnostics diag;
     CheckLayerNodes(problem, checks, spec, exec, &scratch, &layers[i], &diag);
     const auto t2 = Clock::now();
+    const double c2 = CpuNow();
     out.stats.time_s.ik += Seconds(t0, t1);
     out.stats.time_s.feasibility += Seconds(t1, t2);
+    out.cpu_s.ik += c1 - c0;
+    out.cpu_s.feasibility += c2 - c1;
     Layer& layer = layers[i];
     out.stats.nodes += layer.size();
 
@@ -123,6 +111,7 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
       out.stats.transitions += rs.transitions;
       layers[i - 1].ReleaseHeavy();
       out.stats.time_s.relaxation += Seconds(t2, Clock::now());
+      out.cpu_s.relaxation += CpuNow() - c2;
     }
     if (stop.StopRequested()) break;
     for (int n = 0; n < layer.size(); ++n) diag.reachable += layer.best[n] < kUnreachable ? 1 : 0;
@@ -140,7 +129,10 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   for (const NodeCheckData& d : scratch.check_data)
     out.stats.narrow_phase_calls += d.narrow_phase_calls();
 
-  const auto finish = [&] { out.stats.time_s.total = Seconds(t_start, Clock::now()); };
+  const auto finish = [&] {
+    out.stats.time_s.total = Seconds(t_start, Clock::now());
+    out.cpu_s.total = CpuNow() - c_start;
+  };
   if (stop.reason() != StopReason::kNone) {
     out.status =
         stop.reason() == StopReason::kCancelled ? PlanStatus::kCancelled : PlanStatus::kTimeLimit;

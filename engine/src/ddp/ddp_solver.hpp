@@ -28,6 +28,11 @@ struct DdpOutcome {
   double dp_cost = 0.0;  ///< the DP's accumulated optimal value I_opt(N)
   Diagnostics diagnostics;
   Stats stats;  ///< ik, feasibility, relaxation times; nodes; transitions; narrow-phase calls
+  /// Process CPU time per phase (all threads, s): robust to a loaded machine, unlike the wall
+  /// times of stats.time_s (benchmarks report ns per transition from it).
+  struct CpuTimes {
+    double ik = 0.0, feasibility = 0.0, relaxation = 0.0, total = 0.0;
+  } cpu_s;
 };
 
 DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpControls& controls);

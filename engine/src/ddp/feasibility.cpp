@@ -2,6 +2,7 @@
 #include "ddp/feasibility.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "cost/trajectory_cost.hpp"
 #include "kernels/ik_batch.hpp"
@@ -11,6 +12,7 @@ namespace owb {
 namespace {
 
 constexpr int kPoseGrain = 32;
+constexpr int kCompactGrain = 1024;  // poses per compaction chunk
 
 enum Count : int {
   kNoIk = 0,
@@ -23,6 +25,35 @@ enum Count : int {
 };
 
 }  // namespace
+
+// The skeleton points of a node in M (mount, S, E, W, F, TCP; ArmPoint order) from the compact
+// form of robot.md: each link direction is R_M,k·e_z, rotated vector-wise right to left
+// (6 sincos, no 3×3 products); the flange z axis R_MF·e_z equals R_M,6·e_z (a7 turns about it),
+// so the tool lies on the wrist axis. The same points as kern::ForwardSkeleton to rounding.
+std::array<Eigen::Vector3d, 6> NodeSkeletonPoints(const kern::SrsArm& arm, const kern::ArmQ& q,
+                                                  double tool_length) {
+  std::array<double, 6> c;
+  std::array<double, 6> s;
+  for (int j = 0; j < 6; ++j) {
+    c[j] = std::cos(q[j]);
+    s[j] = std::sin(q[j]);
+  }
+  const auto rz = [&](int j, Eigen::Vector3d v) {
+    return Eigen::Vector3d(c[j] * v.x() - s[j] * v.y(), s[j] * v.x() + c[j] * v.y(), v.z());
+  };
+  const auto ry = [&](double cj, double sj, Eigen::Vector3d v) {
+    return Eigen::Vector3d(cj * v.x() + sj * v.z(), v.y(), -sj * v.x() + cj * v.z());
+  };
+  const Eigen::Vector3d u2 = rz(0, Eigen::Vector3d(s[1], 0.0, c[1]));
+  const Eigen::Vector3d u4 = rz(0, ry(c[1], s[1], rz(2, Eigen::Vector3d(-s[3], 0.0, c[3]))));
+  const Eigen::Vector3d u6 =
+      rz(0, ry(c[1], s[1], rz(2, ry(c[3], -s[3], rz(4, Eigen::Vector3d(s[5], 0.0, c[5]))))));
+  const Eigen::Vector3d p_S(0.0, 0.0, arm.d_bs);
+  const Eigen::Vector3d p_E = p_S + arm.d_se * u2;
+  const Eigen::Vector3d p_W = p_E + arm.d_ew * u4;
+  const Eigen::Vector3d p_F = p_W + arm.d_wf * u6;
+  return {Eigen::Vector3d::Zero(), p_S, p_E, p_W, p_F, p_F + tool_length * u6};
+}
 
 void SetCandidates(const Problem& problem, const Lattice& lattice, const LayerSpec& spec,
                    LayerScratch* s) {
@@ -96,14 +127,14 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
     NodeCheckData& data = s->check_data[static_cast<std::size_t>(slot)];
     for (int p = b; p < e; ++p) {
       auto& counts = s->pose_counts[static_cast<std::size_t>(p)];
-      s->pose_cost[p] =
-          sigma * TargetVisibility(robot, problem.environment.target, s->x[p], s->y[p], s->h[p]) *
-          spec.weight;
       const int n = s->count[p];
       if (n == 0) {
         counts[kNoIk] = 1;
         continue;
       }
+      s->pose_cost[p] =
+          sigma * TargetVisibility(robot, problem.environment.target, s->x[p], s->y[p], s->h[p]) *
+          spec.weight;
       const int base = p * kern::kMaxIkBranches;
       std::array<bool, kern::kMaxIkBranches> alive{};
       int n_alive = 0;
@@ -129,11 +160,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
         if (!alive[k]) continue;
         kern::ArmQ q;
         for (int j = 0; j < kern::kArmDof; ++j) q[j] = s->q[j][base + k];
-        kern::ArmSkeleton sk;
-        kern::ForwardSkeleton(arm, q, &sk);
-        const Eigen::Vector3d p_MT = sk.p_MF + robot.tool_length * sk.R_MF.col(2);
-        const std::array<Eigen::Vector3d, 6> p_M = {
-            Eigen::Vector3d::Zero(), sk.p_MS, sk.p_ME, sk.p_MW, sk.p_MF, p_MT};
+        const std::array<Eigen::Vector3d, 6> p_M = NodeSkeletonPoints(arm, q, robot.tool_length);
         std::array<Eigen::Vector3d, 6> p_B;
         std::array<Eigen::Vector3d, 6> p_W;
         for (int a = 0; a < 6; ++a) {
@@ -159,53 +186,81 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
     }
   });
 
-  // Compaction (serial, O(slots)): poses with a feasible node, nodes in (k, l, m, b) order.
+  // Compaction: poses with a feasible node, nodes in (k, l, m, b) order. Chunks of poses count
+  // their nodes in parallel, an exclusive prefix over the chunks gives each its offsets, and the
+  // chunks copy in parallel (integer counts: the same layer for any thread count).
+  const int n_cand = static_cast<int>(s->candidates.size());
+  const int n_chunks = (n_cand + kCompactGrain - 1) / kCompactGrain;
+  std::vector<std::array<std::int64_t, 9>> chunk(static_cast<std::size_t>(n_chunks));
+  exec.For(0, n_chunks, 1, [&](int cb, int ce, int /*slot*/) {
+    for (int c = cb; c < ce; ++c) {
+      auto& t = chunk[static_cast<std::size_t>(c)];
+      t.fill(0);
+      const int p1 = std::min(n_cand, (c + 1) * kCompactGrain);
+      for (int p = c * kCompactGrain; p < p1; ++p) {
+        const auto& n = s->pose_counts[static_cast<std::size_t>(p)];
+        t[0] += n[kNoIk] != 0 ? 1 : s->count[p];
+        for (int k = kNoIk; k <= kFeasible; ++k) t[1 + k] += n[k];
+        t[8] += n[kFeasible] > 0 ? 1 : 0;
+      }
+    }
+  });
   *diag = LayerDiagnostics{};
   diag->waypoint = spec.waypoint;
-  int n_nodes = 0;
-  int n_poses = 0;
-  for (std::size_t p = 0; p < s->candidates.size(); ++p) {
-    const auto& c = s->pose_counts[p];
-    diag->candidates += c[kNoIk] != 0 ? 1 : s->count[p];
-    diag->no_ik += c[kNoIk];
-    diag->joint_limits += c[kJointLimits];
-    diag->forbidden_area += c[kForbidden];
-    diag->self_collision += c[kSelf];
-    diag->environment_collision += c[kEnvironment];
-    diag->shadow += c[kShadow];
-    diag->feasible += c[kFeasible];
-    n_nodes += c[kFeasible];
-    n_poses += c[kFeasible] > 0 ? 1 : 0;
+  std::vector<std::int32_t> node_at(static_cast<std::size_t>(n_chunks));
+  std::vector<std::int32_t> pose_at(static_cast<std::size_t>(n_chunks));
+  std::int64_t n_nodes = 0;
+  std::int64_t n_poses = 0;
+  for (int c = 0; c < n_chunks; ++c) {
+    const auto& t = chunk[static_cast<std::size_t>(c)];
+    node_at[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(n_nodes);
+    pose_at[static_cast<std::size_t>(c)] = static_cast<std::int32_t>(n_poses);
+    diag->candidates += t[0];
+    diag->no_ik += t[1 + kNoIk];
+    diag->joint_limits += t[1 + kJointLimits];
+    diag->forbidden_area += t[1 + kForbidden];
+    diag->self_collision += t[1 + kSelf];
+    diag->environment_collision += t[1 + kEnvironment];
+    diag->shadow += t[1 + kShadow];
+    diag->feasible += t[1 + kFeasible];
+    n_nodes += t[1 + kFeasible];
+    n_poses += t[8];
   }
   layer->waypoint = spec.waypoint;
-  layer->Resize(n_nodes);
+  layer->Resize(static_cast<int>(n_nodes));
   LayerPoses& poses = layer->poses;
-  poses.lattice.clear();
-  poses.x.clear();
-  poses.y.clear();
-  poses.h.clear();
-  poses.first.clear();
-  poses.lattice.reserve(n_poses);
-  int node = 0;
-  for (std::size_t p = 0; p < s->candidates.size(); ++p) {
-    if (s->pose_counts[p][kFeasible] == 0) continue;
-    const auto pose_index = static_cast<std::int32_t>(poses.lattice.size());
-    poses.lattice.push_back(s->candidates[p]);
-    poses.x.push_back(s->x[p]);
-    poses.y.push_back(s->y[p]);
-    poses.h.push_back(s->h[p]);
-    poses.first.push_back(node);
-    const std::size_t base = p * kern::kMaxIkBranches;
-    for (int k = 0; k < s->count[p]; ++k) {
-      if (!s->feasible[base + k]) continue;
-      layer->pose[node] = pose_index;
-      layer->branch[node] = s->branch[base + k];
-      for (int j = 0; j < kern::kArmDof; ++j) layer->q[j][node] = s->q[j][base + k];
-      layer->node_cost[node] = s->pose_cost[p];
-      ++node;
+  const auto np = static_cast<std::size_t>(n_poses);
+  poses.lattice.resize(np);
+  poses.x.resize(np);
+  poses.y.resize(np);
+  poses.h.resize(np);
+  poses.first.resize(np + 1);
+  poses.first[np] = static_cast<std::int32_t>(n_nodes);
+  exec.For(0, n_chunks, 1, [&](int cb, int ce, int /*slot*/) {
+    for (int c = cb; c < ce; ++c) {
+      std::int32_t node = node_at[static_cast<std::size_t>(c)];
+      auto pose_index = static_cast<std::size_t>(pose_at[static_cast<std::size_t>(c)]);
+      const int p1 = std::min(n_cand, (c + 1) * kCompactGrain);
+      for (int p = c * kCompactGrain; p < p1; ++p) {
+        if (s->pose_counts[static_cast<std::size_t>(p)][kFeasible] == 0) continue;
+        poses.lattice[pose_index] = s->candidates[static_cast<std::size_t>(p)];
+        poses.x[pose_index] = s->x[p];
+        poses.y[pose_index] = s->y[p];
+        poses.h[pose_index] = s->h[p];
+        poses.first[pose_index] = node;
+        const std::size_t base = static_cast<std::size_t>(p) * kern::kMaxIkBranches;
+        for (int k = 0; k < s->count[p]; ++k) {
+          if (!s->feasible[base + k]) continue;
+          layer->pose[node] = static_cast<std::int32_t>(pose_index);
+          layer->branch[node] = s->branch[base + k];
+          for (int j = 0; j < kern::kArmDof; ++j) layer->q[j][node] = s->q[j][base + k];
+          layer->node_cost[node] = s->pose_cost[p];
+          ++node;
+        }
+        ++pose_index;
+      }
     }
-  }
-  poses.first.push_back(node);
+  });
 }
 
 }  // namespace owb

@@ -3,7 +3,10 @@
 #include "ddp/lattice.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "kernels/arm_kinematics.hpp"
@@ -164,34 +167,71 @@ void EnumerateCandidates(const Problem& problem, const Lattice& lattice, int way
   const double lo = std::max(0.0, r_lo - kSlack);
   const double lo2 = lo * lo - dz * dz;
   const double r_out = std::sqrt(hi2);
+  // Per heading the annulus is a disc of cells around its own centre; the headings that admit a
+  // cell are marked as bits of that cell over the bounding box of all discs, then read out in
+  // (k, l, m) order: no sort.
+  struct Disc {
+    double cx, cy;
+    std::int32_t k0, k1, l0, l1;
+  };
+  std::vector<Disc> discs(static_cast<std::size_t>(lattice.n_headings));
+  std::int32_t bk0 = std::numeric_limits<std::int32_t>::max();
+  std::int32_t bl0 = bk0;
+  std::int32_t bk1 = std::numeric_limits<std::int32_t>::min();
+  std::int32_t bl1 = bk1;
   for (std::int32_t m = 0; m < lattice.n_headings; ++m) {
     const double h = lattice.Heading(m);
     const double c = std::cos(h);
     const double s = std::sin(h);
-    const double cx = p_WW.x() - (c * c_B.x() - s * c_B.y());
-    const double cy = p_WW.y() - (s * c_B.x() + c * c_B.y());
-    const auto k0 =
-        std::max(lattice.k_min, static_cast<std::int32_t>(std::ceil((cx - r_out) / lattice.dx)));
-    const auto k1 =
-        std::min(lattice.k_max, static_cast<std::int32_t>(std::floor((cx + r_out) / lattice.dx)));
-    const auto l0 =
-        std::max(lattice.l_min, static_cast<std::int32_t>(std::ceil((cy - r_out) / lattice.dx)));
-    const auto l1 =
-        std::min(lattice.l_max, static_cast<std::int32_t>(std::floor((cy + r_out) / lattice.dx)));
-    for (std::int32_t k = k0; k <= k1; ++k) {
-      for (std::int32_t l = l0; l <= l1; ++l) {
-        const double ex = lattice.X(k) - cx;
-        const double ey = lattice.Y(l) - cy;
+    Disc& d = discs[static_cast<std::size_t>(m)];
+    d.cx = p_WW.x() - (c * c_B.x() - s * c_B.y());
+    d.cy = p_WW.y() - (s * c_B.x() + c * c_B.y());
+    d.k0 =
+        std::max(lattice.k_min, static_cast<std::int32_t>(std::ceil((d.cx - r_out) / lattice.dx)));
+    d.k1 =
+        std::min(lattice.k_max, static_cast<std::int32_t>(std::floor((d.cx + r_out) / lattice.dx)));
+    d.l0 =
+        std::max(lattice.l_min, static_cast<std::int32_t>(std::ceil((d.cy - r_out) / lattice.dx)));
+    d.l1 =
+        std::min(lattice.l_max, static_cast<std::int32_t>(std::floor((d.cy + r_out) / lattice.dx)));
+    if (d.k0 > d.k1 || d.l0 > d.l1) continue;
+    bk0 = std::min(bk0, d.k0);
+    bk1 = std::max(bk1, d.k1);
+    bl0 = std::min(bl0, d.l0);
+    bl1 = std::max(bl1, d.l1);
+  }
+  if (bk0 > bk1) return;
+  const auto ny = static_cast<std::size_t>(bl1 - bl0 + 1);
+  const auto words = static_cast<std::size_t>((lattice.n_headings + 63) / 64);
+  std::vector<std::uint64_t> marks(static_cast<std::size_t>(bk1 - bk0 + 1) * ny * words, 0);
+  for (std::int32_t m = 0; m < lattice.n_headings; ++m) {
+    const Disc& d = discs[static_cast<std::size_t>(m)];
+    const std::uint64_t bit = std::uint64_t{1} << (m % 64);
+    const auto word = static_cast<std::size_t>(m / 64);
+    for (std::int32_t k = d.k0; k <= d.k1; ++k) {
+      for (std::int32_t l = d.l0; l <= d.l1; ++l) {
+        const double ex = lattice.X(k) - d.cx;
+        const double ey = lattice.Y(l) - d.cy;
         const double r2 = ex * ex + ey * ey;
-        if (r2 <= hi2 && r2 >= lo2) out->push_back({k, l, m});
+        if (r2 <= hi2 && r2 >= lo2) {
+          marks[(static_cast<std::size_t>(k - bk0) * ny + (l - bl0)) * words + word] |= bit;
+        }
       }
     }
   }
-  std::sort(out->begin(), out->end(), [](const LatticePose& a, const LatticePose& b) {
-    if (a.k != b.k) return a.k < b.k;
-    if (a.l != b.l) return a.l < b.l;
-    return a.m < b.m;
-  });
+  for (std::int32_t k = bk0; k <= bk1; ++k) {
+    for (std::int32_t l = bl0; l <= bl1; ++l) {
+      const std::size_t cell = (static_cast<std::size_t>(k - bk0) * ny + (l - bl0)) * words;
+      for (std::size_t w = 0; w < words; ++w) {
+        std::uint64_t bits = marks[cell + w];
+        while (bits != 0) {
+          const int b = std::countr_zero(bits);
+          bits &= bits - 1;
+          out->push_back({k, l, static_cast<std::int32_t>(w * 64 + static_cast<std::size_t>(b))});
+        }
+      }
+    }
+  }
 }
 
 }  // namespace owb

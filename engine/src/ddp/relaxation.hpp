@@ -5,6 +5,7 @@
 // number of threads; ties go to the lowest source node index.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <vector>
@@ -30,15 +31,24 @@ struct IntervalRules {
   double base_a_max = 0.0;        ///< m/s²
   double base_alpha_max = 0.0;    ///< rad/s²
   BaseRules base;                 ///< for off-lattice poses and the dense stencil
+  double lattice_dx = 0.1;        ///< m, Δx of the lattice (moves between lattice poses)
 };
+
+/// The rules of interval i-1 → i (i ≥ 1) from the problem's times, limits and switches.
+IntervalRules MakeIntervalRules(const Problem& problem, int i);
 
 struct RelaxStats {
   std::int64_t transitions = 0;  ///< (source node, target node) pairs evaluated
 };
 
-/// Per-target-pose scratch (transition counts), sized by the caller before the loops.
+/// Scratch of Relax, reused between intervals: per target pose the transition counts; per
+/// source pose its reachable nodes, their cheapest cost and their joint intervals (the bounds
+/// that decide whole groups of pairs, see relaxation.cpp).
 struct RelaxScratch {
   std::vector<std::int64_t> pose_transitions;
+  std::vector<std::int32_t> src_reach;
+  std::vector<double> src_from_min;
+  std::array<std::vector<double>, kern::kArmDof> src_lo, src_hi;
 };
 
 /// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
@@ -47,7 +57,8 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
                  const StopToken& stop, RelaxScratch* scratch, Layer* dst);
 
 /// The serial reference of Relax: every source node against every target node with
-/// EvaluateMove, no stencil, no grid (tests compare the two).
+/// EvaluateMove and the plain scalar pair test, no stencil, no grid, no bounds (tests compare
+/// the two bit for bit).
 RelaxStats RelaxReference(const IntervalRules& rules, const Layer& src, const NodeChecks& checks,
                           Layer* dst);
 

@@ -1,0 +1,155 @@
+// The fast relaxation (stencil, grid, interval bounds, lane kernel; 1 and 2 threads) equals its
+// serial reference RelaxReference (every pose pair through EvaluateMove, the plain scalar pair
+// test) bit for bit: best cost, predecessor, arm velocity, base speed and rate of every node,
+// and the transition count, on every interval of the layers built from a scenario.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "ddp/feasibility.hpp"
+#include "ddp/lattice.hpp"
+#include "ddp/layer.hpp"
+#include "ddp/relaxation.hpp"
+#include "parallel/executor.hpp"
+#include "parallel/stop_token.hpp"
+#include "tiny_problems.hpp"
+
+namespace owb {
+namespace {
+
+// analog1_paper on the 0.2 m / 0.4 rad lattice (forbidden path, every limit).
+Problem Analog1Coarse() {
+  Problem p = test::LoadScenario("analog1_paper");
+  p.planner.lattice.xy_step = 0.2;
+  p.planner.lattice.heading_step = 0.4;
+  p.planner.rolling_tolerance.reset();
+  return p;
+}
+
+void ExpectSameNodes(const Layer& a, const Layer& b, int waypoint) {
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_EQ(a.best, b.best) << "waypoint " << waypoint;
+  EXPECT_EQ(a.pred, b.pred) << "waypoint " << waypoint;
+  for (int j = 0; j < kern::kArmDof; ++j) EXPECT_EQ(a.qd[j], b.qd[j]) << "waypoint " << waypoint;
+  EXPECT_EQ(a.base_speed, b.base_speed) << "waypoint " << waypoint;
+  EXPECT_EQ(a.base_rate, b.base_rate) << "waypoint " << waypoint;
+}
+
+// Builds the layers of `p` one after the other; relaxes each with Relax at 1 and 2 threads and
+// with RelaxReference, and compares. Returns the reachable nodes of the last layer.
+int ExpectRelaxEqualsReference(const Problem& p, int max_waypoints = 1000) {
+  const NodeChecks checks(p);
+  const Lattice lattice = MakeLattice(p);
+  const BaseRules base_rules = MakeBaseRules(p);
+  const Executor serial(1);
+  const Executor parallel(2);
+  const StopToken stop(nullptr, std::nullopt);
+  LayerScratch scratch;
+  scratch.check_data.push_back(checks.MakeData());
+  RelaxScratch relax_scratch;
+  std::map<double, Stencil> stencils;
+  PoseGrid grid;
+  const int n = std::min(max_waypoints, static_cast<int>(p.task.waypoints.size()));
+  Layer prev;
+  int reachable = 0;
+  for (int i = 0; i < n; ++i) {
+    LayerSpec spec;
+    spec.waypoint = i;
+    spec.last = i == static_cast<int>(p.task.waypoints.size()) - 1;
+    spec.weight = 1.0;
+    SetCandidates(p, lattice, spec, &scratch);
+    SolveLayerIk(p, spec, serial, &scratch);
+    Layer layer;
+    LayerDiagnostics diag;
+    CheckLayerNodes(p, checks, spec, serial, &scratch, &layer, &diag);
+    if (i == 0) {
+      for (int k = 0; k < layer.size(); ++k) layer.best[k] = layer.node_cost[k];
+    } else {
+      const IntervalRules rules = MakeIntervalRules(p, i);
+      auto it = stencils.find(rules.dt);
+      if (it == stencils.end()) {
+        it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt)).first;
+      }
+      grid.Build(prev.poses, lattice.n_headings);
+      Layer reference = layer;
+      Layer two = layer;
+      const RelaxStats rs = RelaxReference(rules, prev, checks, &reference);
+      const RelaxStats s1 =
+          Relax(rules, it->second, prev, grid, checks, serial, stop, &relax_scratch, &layer);
+      const RelaxStats s2 =
+          Relax(rules, it->second, prev, grid, checks, parallel, stop, &relax_scratch, &two);
+      EXPECT_EQ(s1.transitions, rs.transitions) << "waypoint " << i;
+      EXPECT_EQ(s2.transitions, rs.transitions) << "waypoint " << i;
+      ExpectSameNodes(layer, reference, i);
+      ExpectSameNodes(two, reference, i);
+    }
+    reachable = 0;
+    for (int k = 0; k < layer.size(); ++k) reachable += layer.best[k] < kUnreachable ? 1 : 0;
+    if (reachable == 0) break;
+    prev = std::move(layer);
+  }
+  return reachable;
+}
+
+TEST(RelaxMatchesReference, Analog1CoarseWithAcceleration) {
+  EXPECT_GT(ExpectRelaxEqualsReference(Analog1Coarse(), 14), 0);
+}
+
+TEST(RelaxMatchesReference, Analog1CoarseWithoutAcceleration) {
+  Problem p = Analog1Coarse();
+  p.planner.constraints.acceleration = false;
+  EXPECT_GT(ExpectRelaxEqualsReference(p, 14), 0);
+}
+
+TEST(RelaxMatchesReference, Analog1CoarseArcWithBaseAcceleration) {
+  Problem p = Analog1Coarse();
+  p.planner.base_motion = BaseMotion::kArc;
+  p.planner.base_acceleration = true;
+  EXPECT_GT(ExpectRelaxEqualsReference(p, 14), 0);
+}
+
+TEST(RelaxMatchesReference, WithoutVelocityLimits) {
+  Problem p = test::TinyLine({0.0, 1.0, 2.0, 3.0});
+  p.planner.lattice.xy_step = 0.1;
+  p.planner.constraints.velocity = false;
+  EXPECT_GT(ExpectRelaxEqualsReference(p), 0);
+}
+
+TEST(RelaxMatchesReference, OffLatticeStart) {
+  EXPECT_GT(ExpectRelaxEqualsReference(test::LoadScenario("straight_line")), 0);
+}
+
+TEST(RelaxMatchesReference, DenseWithoutBaseLimits) {
+  Problem p = test::TinyLine({0.0, 1.0, 2.0});
+  p.planner.constraints.base_limits = false;
+  p.planner.constraints.acceleration = true;
+  EXPECT_GT(ExpectRelaxEqualsReference(p), 0);
+}
+
+// The feasibility stage's skeleton points equal the kernel's forward kinematics to rounding.
+TEST(NodeSkeletonPoints, MatchForwardSkeleton) {
+  const RobotModel robot = MakeAnalog1Iiwa14();
+  const kern::SrsArm arm = robot.Arm();
+  std::uint64_t state = 12345;
+  const auto uniform = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int trial = 0; trial < 1000; ++trial) {
+    kern::ArmQ q;
+    for (int j = 0; j < kern::kArmDof; ++j) q[j] = (2.0 * uniform() - 1.0) * 3.0;
+    kern::ArmSkeleton sk;
+    kern::ForwardSkeleton(arm, q, &sk);
+    const auto p = NodeSkeletonPoints(arm, q, robot.tool_length);
+    const Eigen::Vector3d tcp = sk.p_MF + robot.tool_length * sk.R_MF.col(2);
+    EXPECT_EQ(p[0], Eigen::Vector3d::Zero());
+    EXPECT_LT((p[1] - sk.p_MS).norm(), 1e-14);
+    EXPECT_LT((p[2] - sk.p_ME).norm(), 1e-14);
+    EXPECT_LT((p[3] - sk.p_MW).norm(), 1e-14);
+    EXPECT_LT((p[4] - sk.p_MF).norm(), 1e-14);
+    EXPECT_LT((p[5] - tcp).norm(), 1e-14);
+  }
+}
+
+}  // namespace
+}  // namespace owb
