@@ -95,14 +95,16 @@ const Seeded& Fixture() {
       nlp.Bounds(xl.data(), xu.data(), gl.data(), gu.data());
       nlp.Constraints(nlp.StartPoint().data(), g.data());
       std::array<double, owb::kRowKindCount> worst{};
+      std::array<int, owb::kRowKindCount> rows{};
       for (int r = 0; r < m; ++r) {
         const double v = std::max(gl[r] - g[r], g[r] - gu[r]);
         auto& w = worst[static_cast<int>(nlp.KindOfRow(r))];
         w = std::max(w, v);
+        ++rows[static_cast<int>(nlp.KindOfRow(r))];
       }
       for (int k = 0; k < owb::kRowKindCount; ++k) {
-        std::fprintf(stderr, "  seed violation %-16s %.3g\n",
-                     owb::RowKindName(static_cast<owb::RowKind>(k)), worst[k]);
+        std::fprintf(stderr, "  seed violation %-16s %.3g (%d rows without geometry)\n",
+                     owb::RowKindName(static_cast<owb::RowKind>(k)), worst[k], rows[k]);
       }
     }
     return f;

@@ -54,29 +54,25 @@ void AddObstacles(Problem* p) {
       Axis(ObstacleShape::kCapsule, {0.5, 0.55, 1.55}, {1.5, 0.55, 1.45}, 0.05)};
 }
 
-/// Every pair at every dense sample (the derivative check wants every row kind populated).
+/// Every pair on every interval (the derivative check wants every row kind populated).
 /// `rover`: only the rover-body-vs-obstacle pairs (FCL's GJK/EPA for box and cylinder pairs);
 /// otherwise every pair with an arm body (exact primitive distances).
 std::vector<GeometryRowSpec> AllCollisionRows(const Problem& p, const CollisionModel& m, int n,
-                                              int samples, bool rover) {
+                                              bool rover) {
   std::vector<GeometryRowSpec> rows;
   for (int i = 1; i < n; ++i) {
-    for (int k = 0; k <= samples; ++k) {
-      for (int q = 0; q < static_cast<int>(m.Pairs().size()); ++q) {
-        const bool is_rover = p.robot.bodies[m.Pairs()[q].a].attachment == Attachment::kBase;
-        if (is_rover == rover) rows.push_back({i, k, q});
-      }
+    for (int q = 0; q < static_cast<int>(m.Pairs().size()); ++q) {
+      const bool is_rover = p.robot.bodies[m.Pairs()[q].a].attachment == Attachment::kBase;
+      if (is_rover == rover) rows.push_back({i, q});
     }
   }
   return rows;
 }
 
-std::vector<GeometryRowSpec> AllForbiddenRows(int n, int samples, int points) {
+std::vector<GeometryRowSpec> AllForbiddenRows(int n, int points) {
   std::vector<GeometryRowSpec> rows;
   for (int i = 1; i < n; ++i) {
-    for (int k = 0; k <= samples; ++k) {
-      for (int f = 0; f < points; ++f) rows.push_back({i, k, f});
-    }
+    for (int f = 0; f < points; ++f) rows.push_back({i, f});
   }
   return rows;
 }
@@ -132,7 +128,8 @@ std::set<RowKind> CheckDerivatives(const SmoothingNlp& nlp, double collision_tol
   std::set<RowKind> seen;
   for (const auto& [kind, err] : worst) {
     seen.insert(kind);
-    EXPECT_LT(err, kind == RowKind::kCollision ? collision_tol : 2e-6) << RowKindName(kind);
+    EXPECT_LT(err, kind == RowKind::kCollision || kind == RowKind::kShadow ? collision_tol : 2e-6)
+        << RowKindName(kind);
   }
   EXPECT_LT(worst_grad, 2e-6) << "cost gradient";
   return seen;
@@ -152,8 +149,8 @@ TEST(SmoothingDerivatives, TurnInPlaceEveryRowKind) {
   SmoothingGeometry g;
   g.collision = &collision;
   g.forbidden = &forbidden;
-  g.collision_rows = AllCollisionRows(p, collision, 5, 4, false);
-  g.forbidden_rows = AllForbiddenRows(5, 4, 1);
+  g.collision_rows = AllCollisionRows(p, collision, 5, false);
+  g.forbidden_rows = AllForbiddenRows(5, 1);
   const SmoothingNlp nlp(p, seed, g);
   const std::set<RowKind> seen = CheckDerivatives(nlp);
   for (RowKind k : {RowKind::kWaypointPose, RowKind::kWaypointQ3, RowKind::kRest,
@@ -175,10 +172,39 @@ TEST(SmoothingDerivatives, RoverBodiesVsObstacles) {
   const CollisionModel collision(p.robot, p.environment, p.planner);
   SmoothingGeometry g;
   g.collision = &collision;
-  g.collision_rows = AllCollisionRows(p, collision, 4, 3, true);
+  g.collision_rows = AllCollisionRows(p, collision, 4, true);
   ASSERT_FALSE(g.collision_rows.empty());
   const SmoothingNlp nlp(p, test::RawSeed(p, bases), g);
   EXPECT_TRUE(CheckDerivatives(nlp, 5e-3).count(RowKind::kCollision));
+}
+
+TEST(SmoothingDerivatives, ShadowRowsAtTheLastWaypoint) {
+  // The target beside the rover's last pose and a low sun behind the robot: the ray passes
+  // near the arm. The arm bodies are capsules and cylinders against a segment: exact
+  // primitive distances, checked at the tight tolerance.
+  Problem p = test::LineProblem(4);
+  p.planner.smoothing.samples_per_interval = 3;
+  p.environment.target = Eigen::Vector3d(1.2, 0.4, 0.0);
+  p.environment.sun = Sun{};
+  p.environment.sun->azimuth = 4.2;
+  p.environment.sun->elevation = 0.45;
+  const std::vector<BasePose2> bases = {
+      {0.0, 0.0, 0.0}, {0.1, 0.0, 0.0}, {0.1, 0.0, 0.15}, {0.2, 0.015, 0.15}};
+  const CollisionModel collision(p.robot, p.environment, p.planner);
+  ASSERT_TRUE(collision.ShadowActive());
+  SmoothingGeometry g;
+  g.collision = &collision;
+  const SmoothingNlp nlp(p, test::RawSeed(p, bases), g);
+  int shadow_rows = 0;
+  for (int r = 0; r < nlp.ConstraintCount(); ++r)
+    shadow_rows += nlp.KindOfRow(r) == RowKind::kShadow;
+  int arm_bodies = 0;  // the rover's shadow is kept by fixing the last configuration instead
+  for (int b : collision.ShadowBodies()) {
+    arm_bodies += p.robot.bodies[b].attachment == Attachment::kArm;
+  }
+  EXPECT_EQ(shadow_rows, arm_bodies);
+  EXPECT_GT(shadow_rows, 0);
+  EXPECT_TRUE(CheckDerivatives(nlp).count(RowKind::kShadow));
 }
 
 TEST(SmoothingDerivatives, ArcModelWithRectangleFootprint) {
@@ -195,7 +221,7 @@ TEST(SmoothingDerivatives, ArcModelWithRectangleFootprint) {
   const ForbiddenMap forbidden(p.environment.forbidden);
   SmoothingGeometry g;
   g.forbidden = &forbidden;
-  g.forbidden_rows = AllForbiddenRows(5, 3, static_cast<int>(FootprintPoints(p).size()));
+  g.forbidden_rows = AllForbiddenRows(5, static_cast<int>(FootprintPoints(p).size()));
   const SmoothingNlp nlp(p, seed, g);
   const std::set<RowKind> seen = CheckDerivatives(nlp);
   for (RowKind k : {RowKind::kLateral, RowKind::kForward, RowKind::kBaseSpeed,

@@ -61,4 +61,24 @@ void CollisionModel::PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB,
             std::numeric_limits<double>::infinity(), data, std::span<PairDistance>(out, 1));
 }
 
+void CollisionModel::ShadowSignedDistance(int body, const Eigen::Isometry3d& X_WB,
+                                          const ArmPoints& p_W, CollisionData* data,
+                                          PairDistance* out) const {
+  const Shape sa = BodyShapeW(body, X_WB, p_W);
+  Shape ray;
+  ray.type = collision_detail::ShapeType::kCapsule;
+  ray.cap = {ray_a_, ray_b_, 0.0};
+  collision_detail::ComputeAabb(&ray);
+  CollisionCounters& c = data->counters;
+  ++c.narrow_phase_calls;
+  kern::Witness w;
+  collision_detail::ShapeWitness(sa, ray, *impl_, &c.fcl_calls, &w);
+  out->distance = w.distance;
+  out->p_a_W = w.p_a;
+  out->p_b_W = w.p_b;
+  out->normal_W = w.normal;
+  out->s_a = bodies_[body].arm ? w.s : 0.0;
+  out->s_b = 0.0;
+}
+
 }  // namespace owb

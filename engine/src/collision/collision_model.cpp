@@ -164,6 +164,9 @@ CollisionModel::CollisionModel(const RobotModel& robot, const Environment& envir
     shadow_active_ = true;
     ray_a_ = *environment.target;
     ray_b_ = ray_a_ + environment.sun->ray_length * environment.sun->Direction();
+    for (int i = 0; i < BodyCount(); ++i) {
+      if (!(shadow_ignore_tool_ && bodies_[i].is_tool)) shadow_bodies_.push_back(i);
+    }
   }
 }
 

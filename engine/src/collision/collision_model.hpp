@@ -148,6 +148,15 @@ class CollisionModel {
   void PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB, const ArmPoints& p_W,
                           CollisionData* data, PairDistance* out) const;
 
+  /// Robot bodies the shadow constraint checks (every body, without the tool when
+  /// planner.shadow_ignore_tool); empty when ShadowActive() is false.
+  [[nodiscard]] const std::vector<int>& ShadowBodies() const { return shadow_bodies_; }
+  /// Signed distance of robot body `body` (A) to the shadow ray (B: the segment from
+  /// ShadowRayStart() to ShadowRayEnd(), static, no radius), exact; the gradient contract is
+  /// that of an environment pair. Positive: the body does not touch the ray.
+  void ShadowSignedDistance(int body, const Eigen::Isometry3d& X_WB, const ArmPoints& p_W,
+                            CollisionData* data, PairDistance* out) const;
+
   // ---- model facts (tests, diagnostics) -------------------------------------------------
   [[nodiscard]] int ObstacleCount() const { return static_cast<int>(obstacles_.size()); }
   [[nodiscard]] int BodyCount() const { return static_cast<int>(bodies_.size()); }
@@ -204,6 +213,7 @@ class CollisionModel {
   bool self_on_ = true;
   bool env_on_ = true;
   bool shadow_active_ = false;
+  std::vector<int> shadow_bodies_;
   bool shadow_ignore_tool_ = false;
 };
 

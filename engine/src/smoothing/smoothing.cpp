@@ -6,11 +6,11 @@
 #include "smoothing/smoothing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
-#include <set>
-#include <tuple>
 
 #include "collision/collision_model.hpp"
 #include "cost/trajectory_cost.hpp"
@@ -28,6 +28,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int kMaxRounds = 4;                  // solve rounds adding geometry rows
 constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
 constexpr double kForbiddenActivation = 0.5;   // m
+constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP tolerance slacks
 
 /// Geometry rows near contact on the trajectory x of `nlp` (the seed spline at first).
 void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vector<double>& x,
@@ -57,7 +58,7 @@ void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vect
                                       dist);
         for (std::size_t p = 0; p < dist.size(); ++p) {
           if (dist[p].distance < margin + kCollisionActivation) {
-            g->collision_rows.push_back({i, k, static_cast<int>(p)});
+            g->collision_rows.push_back({i, static_cast<int>(p)});
           }
         }
       }
@@ -68,19 +69,44 @@ void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vect
           const Eigen::Vector2d& b = footprint[f];
           const double d = g->forbidden->SignedDistance(q[0] + c * b.x() - sn * b.y(),
                                                         q[1] + sn * b.x() + c * b.y(), nullptr);
-          if (d < kForbiddenActivation) g->forbidden_rows.push_back({i, k, static_cast<int>(f)});
+          if (d < kForbiddenActivation) g->forbidden_rows.push_back({i, static_cast<int>(f)});
         }
       }
     }
   }
 }
 
+/// Sorted, without duplicates (as SmoothingGeometry wants its rows).
+void Normalize(std::vector<GeometryRowSpec>* rows) {
+  std::sort(rows->begin(), rows->end());
+  rows->erase(std::unique(rows->begin(), rows->end()), rows->end());
+}
+
 void Merge(std::vector<GeometryRowSpec>* rows, const std::vector<GeometryRowSpec>& more) {
-  std::set<std::tuple<int, int, int>> all;
-  for (const auto& r : *rows) all.emplace(r.interval, r.sample, r.index);
-  for (const auto& r : more) all.emplace(r.interval, r.sample, r.index);
-  rows->clear();
-  for (const auto& [i, k, p] : all) rows->push_back({i, k, p});
+  rows->insert(rows->end(), more.begin(), more.end());
+  Normalize(rows);
+}
+
+/// The multipliers of `m` (a solution of `from`) for the rows and variables of `to`: rows that
+/// both NLPs have keep theirs, new rows start at 0.
+IpoptMultipliers MapMultipliers(const SmoothingNlp& from, const IpoptMultipliers& m,
+                                const SmoothingNlp& to) {
+  IpoptMultipliers out;
+  out.z_l = m.z_l;
+  out.z_u = m.z_u;
+  const std::vector<RowKey> old_keys = from.RowKeys();
+  std::map<RowKey, int> old_row;
+  for (std::size_t r = 0; r < old_keys.size(); ++r)
+    old_row.emplace(old_keys[r], static_cast<int>(r));
+  const std::vector<RowKey> keys = to.RowKeys();
+  out.lambda.assign(keys.size(), 0.0);
+  for (std::size_t r = 0; r < keys.size(); ++r) {
+    const auto it = old_row.find(keys[r]);
+    if (it != old_row.end() && it->second < static_cast<int>(m.lambda.size())) {
+      out.lambda[r] = m.lambda[static_cast<std::size_t>(it->second)];
+    }
+  }
+  return out;
 }
 
 /// Uniform grid at rate_hz from t_0, together with every waypoint time (problem.md §7).
@@ -167,10 +193,14 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   geometry.collision = collision.get();
   geometry.forbidden = forbidden.get();
   std::vector<double> x;
+  std::vector<double> seed_x;  // the seed as NLP variables (base and control points)
   {
     const SmoothingNlp plain(problem, seed);
     x = plain.StartPoint();
+    seed_x = x;
     SelectRows(problem, plain, x, opt.deadline, &geometry);
+    Normalize(&geometry.collision_rows);
+    Normalize(&geometry.forbidden_rows);
   }
 
   const auto stopped = [&] {
@@ -188,16 +218,31 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   };
   if (stopped()) return finish();
 
+  // Round 0 solves cold from the seed, with elastic TCP tolerance rows and the arm's shadow
+  // rows. Later rounds add what the validation asks for: geometry rows that came near contact
+  // (warm: from the previous solution with its multipliers, new rows at 0), or, when a rover
+  // body shades the target, the seed's last configuration fixed (cold, from the seed).
+  geometry.shadow = true;
+  geometry.elastic_tcp = kElasticTcpWeight;
   std::unique_ptr<SmoothingNlp> nlp;
   IpoptRun run;
   ValidationReport report;
+  IpoptMultipliers warm;
+  bool restart_cold = false;
+  std::string history;  // what earlier rounds ended with, for the message
   for (int round = 0; round < kMaxRounds; ++round) {
     if (round > 0 && stopped()) return finish();
-    nlp = std::make_unique<SmoothingNlp>(problem, seed, geometry);
-    nlp->SetThreads(controls.threads);
-    // Every round starts from the seed: a primal-only warm start from the previous optimum
-    // (multipliers lost) proved far less reliable with Ipopt than a cold start.
-    run = RunIpopt(*nlp, nlp->StartPoint(), opt);
+    auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
+    next->SetThreads(controls.threads);
+    std::vector<double> x_start = next->StartPoint();
+    opt.warm = nullptr;
+    if (round > 0 && !restart_cold) {
+      x_start = run.x;
+      warm = MapMultipliers(*nlp, run.multipliers, *next);
+      opt.warm = &warm;
+    }
+    nlp = std::move(next);
+    run = RunIpopt(*nlp, x_start, opt);
     out.stats.iterations += run.iterations;
     out.stats.time_solver_s += run.time_solver_s;
     out.stats.time_evaluations_s += run.time_evaluations_s;
@@ -205,15 +250,27 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     out.stats.variables = nlp->VariableCount();
     out.stats.constraints = nlp->ConstraintCount();
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
+    ++out.stats.rounds;
     if (!run.returned_point || !run.converged) break;
     x = run.x;
     report = ValidateSmoothed(problem, *nlp, x, geometry);
     const bool more_rows = !report.missing_collision.empty() || !report.missing_forbidden.empty();
-    const bool fix_shadow = report.shadow_failed && !geometry.fix_last;
-    if (report.violations.empty() || (!more_rows && !fix_shadow)) break;
+    bool changed = more_rows;
+    bool cold = false;
+    if (report.shadow_failed && !geometry.fix_last) {
+      // The arm bodies have shadow rows, so a rover body shades the target: fix the last
+      // configuration to the seed's, which the DDP checked, and solve again from the seed.
+      history += "round " + std::to_string(round) + " shades the target (cost " +
+                 std::to_string(nlp->CostParts(x.data()).total) +
+                 "), re-solved with the seed's last configuration fixed; ";
+      geometry.fix_last = true;
+      changed = true;
+      cold = true;
+    }
+    if (report.violations.empty() || !changed) break;
+    restart_cold = cold;
     Merge(&geometry.collision_rows, report.missing_collision);
     Merge(&geometry.forbidden_rows, report.missing_forbidden);
-    if (fix_shadow) geometry.fix_last = true;
   }
 
   out.cancelled = run.cancelled;
@@ -225,7 +282,7 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     return finish();
   }
   if (!run.converged) {
-    out.smoothed.solver.message = run.message;
+    out.smoothed.solver.message = history + run.message;
     x = run.x;
     report = ValidateSmoothed(problem, *nlp, x, geometry);
   }
@@ -235,9 +292,9 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   if (!run.converged) return finish();
   if (!out.violations.empty()) {
     const Violation& v = out.violations.front();
-    out.smoothed.solver.message = "smoothed trajectory fails validation: " + v.constraint + " (" +
-                                  v.detail + ", " + std::to_string(v.value) + " vs " +
-                                  std::to_string(v.limit) + ")";
+    out.smoothed.solver.message =
+        history + "smoothed trajectory fails validation: " + v.constraint + " (" + v.detail + ", " +
+        std::to_string(v.value) + " vs " + std::to_string(v.limit) + ")";
     return finish();
   }
   if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {

@@ -32,7 +32,8 @@ struct SmoothingControls {
 };
 
 struct SmoothingStats {
-  int iterations = 0;
+  int iterations = 0;                 ///< Ipopt iterations over all rounds
+  int rounds = 0;                     ///< Ipopt solves (validation may add rows and re-solve)
   double time_total_s = 0.0;          ///< s, the whole stage
   double time_solver_s = 0.0;         ///< s, inside IpoptApplication::OptimizeTNLP
   double time_evaluations_s = 0.0;    ///< s, in f, ∇f, g, ∇g (and the FD Hessian)

@@ -105,7 +105,13 @@ Cost SmoothingNlp::CostParts(const double* x) const {
   return total;
 }
 
-double SmoothingNlp::Objective(const double* x) const { return CostParts(x).total; }
+double SmoothingNlp::Penalty(const double* x) const {
+  double sum = 0.0;
+  for (int v = slack_begin_; v < n_vars_; ++v) sum += x[v];
+  return geometry_.elastic_tcp * sum;
+}
+
+double SmoothingNlp::Objective(const double* x) const { return CostParts(x).total + Penalty(x); }
 
 void SmoothingNlp::ObjectiveGradient(const double* x, double* grad) const {
   const int n = n_wp_ - 1;
@@ -114,7 +120,8 @@ void SmoothingNlp::ObjectiveGradient(const double* x, double* grad) const {
     (void)IntervalCost(x, k + 1,
                        grad_scratch_.data() + static_cast<std::size_t>(k) * kIntervalVars);
   });
-  std::fill(grad, grad + n_vars_, 0.0);
+  std::fill(grad, grad + slack_begin_, 0.0);
+  std::fill(grad + slack_begin_, grad + n_vars_, geometry_.elastic_tcp);
   std::array<int, kIntervalVars> vars{};
   for (int k = 0; k < n; ++k) {
     IntervalVariables(k + 1, vars.data());
@@ -143,6 +150,7 @@ void SmoothingNlp::JacobianValues(const double* x, double* values) const {
     const Block& b = blocks_[k];
     EvalBlock(b, x, g_scratch_.data() + b.row0, values + b.jac0, slot);
   });
+  std::fill(values + slack_jac0_, values + n_jac_, -1.0);
 }
 
 void SmoothingNlp::EvalBlock(const Block& b, const double* x, double* g, double* jac,
@@ -153,6 +161,9 @@ void SmoothingNlp::EvalBlock(const Block& b, const double* x, double* g, double*
       return;
     case RowKind::kTcpTolerance:
       EvalTcpTolerance(b, x, g, jac);
+      if (b.slack0 >= 0) {
+        for (int r = 0; r < b.rows; ++r) g[r] -= x[b.slack0 + r];
+      }
       return;
     case RowKind::kLateral:
     case RowKind::kForward:
@@ -163,7 +174,10 @@ void SmoothingNlp::EvalBlock(const Block& b, const double* x, double* g, double*
       EvalCollision(b, x, g, jac, slot);
       return;
     case RowKind::kForbidden:
-      EvalForbidden(b, x, g, jac);
+      EvalForbidden(b, x, g, jac, slot);
+      return;
+    case RowKind::kShadow:
+      EvalShadow(b, x, g, jac, slot);
       return;
     default:
       return;  // linear rows are not blocks

@@ -74,6 +74,40 @@ void BodyTerms(const RobotModel& robot, int index, double sign, double s,
   (*dq)[2] += sign * Eigen::Vector3d::UnitZ().cross(r).dot(n);
 }
 
+/// Adds sample value d with gradient v (nv entries, null without derivatives) to the running
+/// soft minimum (*m, *sum, G) of smoothing_nlp.hpp's GeometryRowSpec: with the running minimum m
+/// as shift, sum = Σ exp(−ρ (d_k − m)) and G = Σ exp(−ρ (d_k − m)) ∇d_k, rescaled whenever a
+/// new minimum arrives, so no exponential overflows.
+void SoftMinAdd(bool first, double d, const double* v, int nv, double* m, double* sum, double* G) {
+  if (first) {
+    *m = d;
+    *sum = 1.0;
+    if (G != nullptr) std::copy(v, v + nv, G);
+  } else if (d >= *m) {
+    const double w = std::exp(-kSoftMinSharpness * (d - *m));
+    *sum += w;
+    if (G != nullptr) {
+      for (int j = 0; j < nv; ++j) G[j] += w * v[j];
+    }
+  } else {
+    const double w = std::exp(-kSoftMinSharpness * (*m - d));
+    *sum = *sum * w + 1.0;
+    *m = d;
+    if (G != nullptr) {
+      for (int j = 0; j < nv; ++j) G[j] = G[j] * w + v[j];
+    }
+  }
+}
+
+/// KS = m − ln(sum)/ρ and ∇KS = G / sum.
+void SoftMinFinish(int rows, int nv, const double* m, const double* sum, double* g, double* jac) {
+  for (int r = 0; r < rows; ++r) {
+    g[r] = m[r] - std::log(sum[r]) / kSoftMinSharpness;
+    if (jac == nullptr) continue;
+    for (int j = 0; j < nv; ++j) jac[r * nv + j] /= sum[r];
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> FootprintPoints(const Problem& problem) {
@@ -93,9 +127,17 @@ std::vector<Eigen::Vector2d> FootprintPoints(const Problem& problem) {
 }
 
 void SmoothingNlp::ResizeGeometryScratch() {
+  const int slots = executor_->threads();
+  int rows = 0;
+  for (const Block& b : blocks_) {
+    if (b.kind == RowKind::kCollision || b.kind == RowKind::kForbidden)
+      rows = std::max(rows, b.rows);
+  }
+  softmin_scratch_.assign(static_cast<std::size_t>(slots),
+                          std::vector<double>(2 * static_cast<std::size_t>(rows)));
   collision_data_.clear();
   if (geometry_.collision == nullptr) return;
-  for (int k = 0; k < executor_->threads(); ++k) {
+  for (int k = 0; k < slots; ++k) {
     collision_data_.push_back(std::make_unique<CollisionData>(*geometry_.collision));
   }
 }
@@ -105,14 +147,10 @@ void SmoothingNlp::AddGeometryRows(RowKind kind, const std::vector<GeometryRowSp
   std::size_t k = 0;
   while (k < rows.size()) {
     std::size_t e = k;
-    while (e < rows.size() && rows[e].interval == rows[k].interval &&
-           rows[e].sample == rows[k].sample) {
-      ++e;
-    }
+    while (e < rows.size() && rows[e].interval == rows[k].interval) ++e;
     Block& b = blocks_[AddBlock(kind, rows[k].interval, static_cast<int>(e - k),
                                 kind == RowKind::kForbidden, lo, kInfinity)];
     b.aux0 = static_cast<int>(k);
-    b.s = static_cast<double>(rows[k].sample) / samples_;
     k = e;
   }
 }
@@ -127,51 +165,102 @@ void SmoothingNlp::BuildGeometryBlocks() {
     AddGeometryRows(RowKind::kForbidden, geometry_.forbidden_rows,
                     kForbiddenClearance + kGeometrySafety);
   }
+  shadow_bodies_.clear();
+  if (geometry_.collision != nullptr && geometry_.shadow && !geometry_.fix_last) {
+    for (const int body : geometry_.collision->ShadowBodies()) {
+      if (problem_.robot.bodies[body].attachment == Attachment::kArm)
+        shadow_bodies_.push_back(body);
+    }
+  }
+  if (!shadow_bodies_.empty()) {
+    Block& b =
+        blocks_[AddBlock(RowKind::kShadow, n_wp_ - 1, static_cast<int>(shadow_bodies_.size()),
+                         false, kShadowClearance + kGeometrySafety, kInfinity)];
+    b.s = 1.0;
+  }
 }
 
 void SmoothingNlp::EvalCollision(const Block& b, const double* x, double* g, double* jac,
                                  int slot) const {
+  CollisionData* data = collision_data_[static_cast<std::size_t>(slot)].get();
+  double* m = softmin_scratch_[static_cast<std::size_t>(slot)].data();
+  double* sum = m + b.rows;
+  const auto& pairs = geometry_.collision->Pairs();
+  for (int k = 0; k <= samples_; ++k) {
+    const PointEval p = EvaluatePoint(x, b.interval, static_cast<double>(k) / samples_);
+    RobotPoints pts;
+    RobotForward(problem_.robot, p.q, &pts);
+    std::array<PointJacobian, kArmPointCount> J;
+    if (jac != nullptr) SkeletonJacobians(problem_.robot, p.q, pts, &J);
+    for (int r = 0; r < b.rows; ++r) {
+      const int pair = geometry_.collision_rows[b.aux0 + r].index;
+      PairDistance d;
+      geometry_.collision->PairSignedDistance(pair, pts.X_WB, pts.p_W, data, &d);
+      std::array<double, kIntervalVars> row{};
+      if (jac != nullptr) {
+        Eigen::Matrix<double, 1, kDof> dq = Eigen::Matrix<double, 1, kDof>::Zero();
+        const CollisionPair& cp = pairs[pair];
+        BodyTerms(problem_.robot, cp.a, -1.0, d.s_a, d.p_a_W, d.normal_W, pts, J, &dq);
+        if (cp.kind == PairKind::kSelf) {
+          BodyTerms(problem_.robot, cp.b, 1.0, d.s_b, d.p_b_W, d.normal_W, pts, J, &dq);
+        }
+        ChainQ(p, dq.data(), row.data());
+      }
+      SoftMinAdd(k == 0, d.distance, row.data(), kIntervalVars, &m[r], &sum[r],
+                 jac != nullptr ? jac + r * kIntervalVars : nullptr);
+    }
+  }
+  SoftMinFinish(b.rows, kIntervalVars, m, sum, g, jac);
+}
+
+void SmoothingNlp::EvalForbidden(const Block& b, const double* x, double* g, double* jac,
+                                 int slot) const {
+  double* m = softmin_scratch_[static_cast<std::size_t>(slot)].data();
+  double* sum = m + b.rows;
+  double z[6];
+  IntervalBase(x, b.interval, z);
+  const double dt = spline_.Times()[b.interval] - spline_.Times()[b.interval - 1];
+  for (int k = 0; k <= samples_; ++k) {
+    const BaseSample base = EvaluateBase(motion_, z, static_cast<double>(k) / samples_, dt);
+    const double c = std::cos(base.q[2]);
+    const double sn = std::sin(base.q[2]);
+    for (int r = 0; r < b.rows; ++r) {
+      const Eigen::Vector2d& f = footprint_[geometry_.forbidden_rows[b.aux0 + r].index];
+      const Eigen::Vector2d pt(base.q[0] + c * f.x() - sn * f.y(),
+                               base.q[1] + sn * f.x() + c * f.y());
+      Eigen::Vector2d grad;
+      const double d = geometry_.forbidden->SignedDistance(pt.x(), pt.y(), &grad);
+      std::array<double, kBaseVars> row{};
+      if (jac != nullptr) {
+        // The point moves with (x, y) and turns about the base origin with h.
+        const Eigen::Vector3d dq(
+            grad.x(), grad.y(),
+            grad.x() * (-sn * f.x() - c * f.y()) + grad.y() * (c * f.x() - sn * f.y()));
+        for (int v = 0; v < kBaseVars; ++v) row[v] = dq.transpose() * base.dq_dz.col(v);
+      }
+      SoftMinAdd(k == 0, d, row.data(), kBaseVars, &m[r], &sum[r],
+                 jac != nullptr ? jac + r * kBaseVars : nullptr);
+    }
+  }
+  SoftMinFinish(b.rows, kBaseVars, m, sum, g, jac);
+}
+
+void SmoothingNlp::EvalShadow(const Block& b, const double* x, double* g, double* jac,
+                              int slot) const {
+  CollisionData* data = collision_data_[static_cast<std::size_t>(slot)].get();
   const PointEval p = EvaluatePoint(x, b.interval, b.s);
   RobotPoints pts;
   RobotForward(problem_.robot, p.q, &pts);
   std::array<PointJacobian, kArmPointCount> J;
   if (jac != nullptr) SkeletonJacobians(problem_.robot, p.q, pts, &J);
-  CollisionData* data = collision_data_[static_cast<std::size_t>(slot)].get();
-  const auto& pairs = geometry_.collision->Pairs();
   for (int r = 0; r < b.rows; ++r) {
-    const int pair = geometry_.collision_rows[b.aux0 + r].index;
     PairDistance d;
-    geometry_.collision->PairSignedDistance(pair, pts.X_WB, pts.p_W, data, &d);
+    geometry_.collision->ShadowSignedDistance(shadow_bodies_[r], pts.X_WB, pts.p_W, data, &d);
     g[r] = d.distance;
     if (jac == nullptr) continue;
     Eigen::Matrix<double, 1, kDof> dq = Eigen::Matrix<double, 1, kDof>::Zero();
-    const CollisionPair& cp = pairs[pair];
-    BodyTerms(problem_.robot, cp.a, -1.0, d.s_a, d.p_a_W, d.normal_W, pts, J, &dq);
-    if (cp.kind == PairKind::kSelf) {
-      BodyTerms(problem_.robot, cp.b, 1.0, d.s_b, d.p_b_W, d.normal_W, pts, J, &dq);
-    }
+    BodyTerms(problem_.robot, shadow_bodies_[r], -1.0, d.s_a, d.p_a_W, d.normal_W, pts, J, &dq);
     ChainQ(p, dq.data(), jac + r * kIntervalVars);
-  }
-}
-
-void SmoothingNlp::EvalForbidden(const Block& b, const double* x, double* g, double* jac) const {
-  double z[6];
-  IntervalBase(x, b.interval, z);
-  const double dt = spline_.Times()[b.interval] - spline_.Times()[b.interval - 1];
-  const BaseSample base = EvaluateBase(motion_, z, b.s, dt);
-  const double c = std::cos(base.q[2]);
-  const double sn = std::sin(base.q[2]);
-  for (int r = 0; r < b.rows; ++r) {
-    const Eigen::Vector2d& f = footprint_[geometry_.forbidden_rows[b.aux0 + r].index];
-    const Eigen::Vector2d p(base.q[0] + c * f.x() - sn * f.y(), base.q[1] + sn * f.x() + c * f.y());
-    Eigen::Vector2d grad;
-    g[r] = geometry_.forbidden->SignedDistance(p.x(), p.y(), &grad);
-    if (jac == nullptr) continue;
-    // p moves with (x, y) and turns about the base origin with h.
-    const Eigen::Vector3d dq(
-        grad.x(), grad.y(),
-        grad.x() * (-sn * f.x() - c * f.y()) + grad.y() * (c * f.x() - sn * f.y()));
-    for (int v = 0; v < kBaseVars; ++v) jac[r * kBaseVars + v] = dq.transpose() * base.dq_dz.col(v);
   }
 }
 

@@ -50,10 +50,19 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index /*n*/, bool init_x, Number* x, bool /*init_z*/, Number* /*z_L*/,
-                          Number* /*z_U*/, Index /*m*/, bool /*init_lambda*/,
-                          Number* /*lambda*/) override {
+  bool get_starting_point(Index /*n*/, bool init_x, Number* x, bool init_z, Number* z_L,
+                          Number* z_U, Index /*m*/, bool init_lambda, Number* lambda) override {
     if (init_x) std::copy(start_.begin(), start_.end(), x);
+    const IpoptMultipliers* w = options_.warm;
+    if (init_z) {
+      if (w == nullptr) return false;
+      std::copy(w->z_l.begin(), w->z_l.end(), z_L);
+      std::copy(w->z_u.begin(), w->z_u.end(), z_U);
+    }
+    if (init_lambda) {
+      if (w == nullptr) return false;
+      std::copy(w->lambda.begin(), w->lambda.end(), lambda);
+    }
     return true;
   }
 
@@ -100,11 +109,14 @@ class SmoothingTnlp final : public Ipopt::TNLP {
   }
 
   void finalize_solution(Ipopt::SolverReturn /*status*/, Index n, const Number* x,
-                         const Number* /*z_L*/, const Number* /*z_U*/, Index /*m*/,
-                         const Number* /*g*/, const Number* /*lambda*/, Number /*obj_value*/,
+                         const Number* z_L, const Number* z_U, Index m, const Number* /*g*/,
+                         const Number* lambda, Number /*obj_value*/,
                          const Ipopt::IpoptData* /*ip_data*/,
                          Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     run_->x.assign(x, x + n);
+    run_->multipliers.z_l.assign(z_L, z_L + n);
+    run_->multipliers.z_u.assign(z_U, z_U + n);
+    run_->multipliers.lambda.assign(lambda, lambda + m);
     run_->returned_point = true;
   }
 
@@ -224,6 +236,17 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     o.SetStringValue("hessian_approximation", options.hessian == SmoothingHessian::kLimitedMemory
                                                   ? "limited-memory"
                                                   : "exact");
+    if (options.warm != nullptr) {
+      // Start on the previous solve's barrier path: keep the point and its multipliers where
+      // they are instead of pushing them into the interior.
+      o.SetStringValue("warm_start_init_point", "yes");
+      o.SetNumericValue("warm_start_bound_push", 1e-9);
+      o.SetNumericValue("warm_start_bound_frac", 1e-9);
+      o.SetNumericValue("warm_start_slack_bound_push", 1e-9);
+      o.SetNumericValue("warm_start_slack_bound_frac", 1e-9);
+      o.SetNumericValue("warm_start_mult_bound_push", 1e-9);
+      o.SetNumericValue("mu_init", 1e-6);
+    }
     // A CPU-time backstop beside the wall-clock deadline checked every iteration.
     const double remaining = Seconds(options.deadline - t0);
     if (remaining < 1e6) o.SetNumericValue("max_cpu_time", std::max(1e-3, 2.0 * remaining));

@@ -14,6 +14,11 @@
 
 namespace owb {
 
+/// Multipliers of an Ipopt solution: variable bounds (n each) and constraints (m).
+struct IpoptMultipliers {
+  std::vector<double> z_l, z_u, lambda;
+};
+
 struct IpoptRunOptions {
   int max_iter = 500;
   double tol = 1e-8;
@@ -23,6 +28,9 @@ struct IpoptRunOptions {
   std::function<bool(double)> progress;
   SmoothingHessian hessian = SmoothingHessian::kLimitedMemory;
   int print_level = 0;
+  /// Warm start: the multipliers that go with the start point (sized for this NLP), or null
+  /// for a cold start. Ipopt then starts close to the barrier path of the previous solve.
+  const IpoptMultipliers* warm = nullptr;
 };
 
 struct IpoptRun {
@@ -33,6 +41,7 @@ struct IpoptRun {
   std::string status;   ///< ApplicationReturnStatus name
   std::string message;  ///< a sentence for the result
   std::vector<double> x;
+  IpoptMultipliers multipliers;  ///< with x
   int iterations = 0;
   double time_solver_s = 0.0;
   double time_evaluations_s = 0.0;

@@ -18,9 +18,9 @@ using namespace smoothing_detail;  // NOLINT(google-build-using-namespace)
 
 const char* RowKindName(RowKind k) {
   static constexpr std::array<const char*, kRowKindCount> kNames = {
-      "waypoint_pose", "waypoint_q3", "rest",          "velocity", "acceleration",
-      "turn_rate",     "base_kind",   "lateral",       "forward",  "base_speed",
-      "tcp_tolerance", "collision",   "forbidden_area"};
+      "waypoint_pose", "waypoint_q3", "rest",           "velocity", "acceleration",
+      "turn_rate",     "base_kind",   "lateral",        "forward",  "base_speed",
+      "tcp_tolerance", "collision",   "forbidden_area", "shadow"};
   return kNames[static_cast<int>(k)];
 }
 
@@ -46,7 +46,29 @@ SmoothingNlp::SmoothingNlp(const Problem& problem, const DdpResult& seed,
   BuildStart(seed);
   BuildLinearRows();
   BuildBlocks();
+  AddSlacks();
   ResizeGeometryScratch();
+}
+
+void SmoothingNlp::AddSlacks() {
+  slack_begin_ = n_vars_;
+  slack_jac0_ = n_jac_;
+  if (!(geometry_.elastic_tcp > 0.0)) return;
+  std::vector<double> g;
+  for (Block& b : blocks_) {
+    if (b.kind != RowKind::kTcpTolerance) continue;
+    g.assign(static_cast<std::size_t>(b.rows), 0.0);
+    EvalBlock(b, x0_.data(), g.data(), nullptr, 0);
+    b.slack0 = n_vars_;
+    for (int r = 0; r < b.rows; ++r) {
+      // Start where the row holds with a little room: g - s = hi - 0.1.
+      x0_.push_back(std::max(0.0, g[r] - g_u_[b.row0 + r] + 0.1));
+      x_l_.push_back(0.0);
+      x_u_.push_back(kInfinity);
+    }
+    n_vars_ += b.rows;
+    n_jac_ += b.rows;
+  }
 }
 
 SmoothingNlp::~SmoothingNlp() = default;
@@ -255,6 +277,44 @@ void SmoothingNlp::Bounds(double* x_l, double* x_u, double* g_l, double* g_u) co
   std::copy(g_u_.begin(), g_u_.end(), g_u);
 }
 
+std::vector<RowKey> SmoothingNlp::RowKeys() const {
+  std::vector<RowKey> keys(static_cast<std::size_t>(n_rows_));
+  std::array<int, kRowKindCount> ordinal{};
+  for (const LinearRow& r : linear_) {
+    const RowKind k = row_kind_[r.row];
+    keys[r.row] = {k, ordinal[static_cast<int>(k)]++, 0};
+  }
+  for (const Block& b : blocks_) {
+    for (int r = 0; r < b.rows; ++r) {
+      RowKey& key = keys[b.row0 + r];
+      key.kind = b.kind;
+      switch (b.kind) {
+        case RowKind::kWaypointPose:
+          key.a = b.waypoint;
+          key.b = r;
+          break;
+        case RowKind::kCollision:
+          key.a = b.interval;
+          key.b = geometry_.collision_rows[b.aux0 + r].index;
+          break;
+        case RowKind::kForbidden:
+          key.a = b.interval;
+          key.b = geometry_.forbidden_rows[b.aux0 + r].index;
+          break;
+        case RowKind::kShadow:
+          key.a = 0;
+          key.b = shadow_bodies_[r];
+          break;
+        default:
+          key.a = b.interval;
+          key.b = r;
+          break;
+      }
+    }
+  }
+  return keys;
+}
+
 void SmoothingNlp::JacobianStructure(int* rows, int* cols) const {
   for (const LinearRow& r : linear_) {
     for (int k = 0; k < r.nnz; ++k) {
@@ -262,11 +322,16 @@ void SmoothingNlp::JacobianStructure(int* rows, int* cols) const {
       cols[r.nz0 + k] = lin_cols_[r.nz0 + k];
     }
   }
+  int k = slack_jac0_;
   for (const Block& b : blocks_) {
     for (int r = 0; r < b.rows; ++r) {
       for (int v = 0; v < b.nvars; ++v) {
         rows[b.jac0 + r * b.nvars + v] = b.row0 + r;
         cols[b.jac0 + r * b.nvars + v] = block_vars_[b.var0 + v];
+      }
+      if (b.slack0 >= 0) {
+        rows[k] = b.row0 + r;
+        cols[k++] = b.slack0 + r;
       }
     }
   }

@@ -5,6 +5,7 @@
 // Variables z (N waypoints):
 //   z[3i .. 3i+2]            base (x_i, y_i, h_i), headings unwrapped       (3N)
 //   z[3N + 7j + a]           arm B-spline control point j (0..N+1), joint a (7(N+2))
+//   z[3N + 7(N+2) + r]       slack of elastic TCP tolerance row r (SmoothingGeometry)
 // Constraints (each row belongs to one block; the Jacobian of a block is dense on its
 // variables, which are those of one interval or one waypoint: the Jacobian is banded):
 //   waypoint_pose   6 per waypoint: TCP position error and vee(skew(R_dᵀR)) = 0
@@ -18,11 +19,15 @@
 //   forward         without allow_reverse: longitudinal displacement ≥ 0
 //   base_speed      path length² ≤ (v_max Δt)²
 //   tcp_tolerance   |p_TCP(t) - p_task(t)|² ≤ tol² at the interior dense samples
-//   collision       signed distance ≥ collision_margin per (sample, pair) selected
-//   forbidden       base point signed distance to the forbidden set ≥ clearance per sample
+//   collision       soft minimum over an interval's samples of a selected pair's signed
+//                   distance ≥ collision_margin (GeometryRowSpec)
+//   forbidden       the same for a footprint point's forbidden-set signed distance ≥ clearance
+//   shadow          at the last waypoint, per arm body: signed distance to the shadow ray
+//                   (target → sun) ≥ kShadowClearance
 // Joint position limits are bounds on the control points (convex hull).
 #pragma once
 
+#include <compare>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -55,29 +60,66 @@ enum class RowKind : std::uint8_t {
   kTcpTolerance,
   kCollision,
   kForbidden,
+  kShadow,
 };
-inline constexpr int kRowKindCount = 13;
+inline constexpr int kRowKindCount = 14;
 const char* RowKindName(RowKind k);
 
-/// One geometry row at dense sample `sample` (0..samples_per_interval) of `interval` (1..N-1):
-/// collision: `index` is a pair of CollisionModel::Pairs(), the row is its signed distance;
-/// forbidden: `index` is a footprint point (FootprintPoints), the row is the forbidden-set
-/// signed distance of that point.
+/// One geometry row on `interval` (1..N-1) for `index`: collision, a pair of
+/// CollisionModel::Pairs(); forbidden, a footprint point (FootprintPoints). The row is the
+/// Kreisselmeier–Steinhauser soft minimum over the interval's dense samples s_k = k/S,
+/// k = 0..S, of that pair's signed distance (of that point's forbidden-set signed distance):
+///   KS(d) = m − ln Σ_k exp(−ρ (d_k − m)) / ρ,  m = min_k d_k,  ρ = kSoftMinSharpness,
+/// smooth, and never above the minimum (m − ln(S+1)/ρ ≤ KS ≤ m), so KS ≥ limit implies every
+/// sample meets the limit. One row per interval instead of one per sample keeps the KKT
+/// matrix Ipopt factorises small.
 struct GeometryRowSpec {
   int interval = 1;
-  int sample = 0;
   int index = 0;
+  friend bool operator<(const GeometryRowSpec& a, const GeometryRowSpec& b) {
+    return a.interval != b.interval ? a.interval < b.interval : a.index < b.index;
+  }
+  friend bool operator==(const GeometryRowSpec& a, const GeometryRowSpec& b) = default;
 };
 
+/// ρ of the soft minimum, 1/m: at S = 10 the row is at most ln(11)/ρ = 4.8 mm below the
+/// sampled minimum distance (only when all samples tie; typically ≤ 1 mm).
+inline constexpr double kSoftMinSharpness = 500.0;
+
 /// Geometry the NLP may use; null pointers or empty row lists leave those constraints out.
-/// Rows must be sorted by (interval, sample).
+/// Rows must be sorted by (interval, index), without duplicates.
 struct SmoothingGeometry {
   const CollisionModel* collision = nullptr;
   const ForbiddenMap* forbidden = nullptr;
   std::vector<GeometryRowSpec> collision_rows;
   std::vector<GeometryRowSpec> forbidden_rows;
-  /// Fix the last waypoint's configuration to the seed's (the DDP checked its shadow).
+  /// Fix the last waypoint's configuration to the seed's (the DDP checked its shadow): the
+  /// fallback when the shadow rows (kShadow, present whenever `collision` has the shadow
+  /// constraint active) did not keep the target lit.
   bool fix_last = false;
+  /// Add the shadow rows of the arm bodies (when `collision` has the shadow constraint
+  /// active). Rover bodies get none: their box/cylinder–segment distances have kinks where
+  /// the witness features change, and with them Ipopt did not converge on analog1_paper; a
+  /// rover that shades the target is left to fix_last.
+  bool shadow = true;
+  /// > 0: the TCP tolerance rows are elastic, g_r(x) - s_r ≤ 1 with a slack variable
+  /// s_r ≥ 0 each, and the objective adds this weight times Σ s_r (an exact ℓ1 penalty for a
+  /// weight above the rows' multipliers). The seed spline leaves the task path between
+  /// waypoints by several tolerances; with slacks Ipopt starts from a point that meets these
+  /// rows and follows the cost instead of fighting its way back inside. Only s = 0 is
+  /// feasible: the validation checks the real tolerance.
+  double elastic_tcp = 0.0;
+};
+
+/// What a constraint row stands for, independent of its position: linear rows by kind and
+/// ordinal within their kind; block rows by kind, waypoint or interval (a) and the row in the
+/// block, the pair or footprint point, or the shadow body (b). Two NLPs of one problem that
+/// differ only in their geometry rows or fix_last give equal keys to the rows they share.
+struct RowKey {
+  RowKind kind = RowKind::kWaypointPose;
+  int a = 0;
+  int b = 0;
+  friend auto operator<=>(const RowKey&, const RowKey&) = default;
 };
 
 /// Points of the base footprint in B tested against the forbidden areas: the origin for
@@ -86,6 +128,10 @@ std::vector<Eigen::Vector2d> FootprintPoints(const Problem& problem);
 
 /// Minimum clearance of a footprint point from the forbidden set, m (the boundary is forbidden).
 inline constexpr double kForbiddenClearance = 1e-6;
+
+/// Minimum distance of every robot body from the shadow ray at the last waypoint, m (the
+/// constraint only forbids touching; 1 mm keeps the solution clear of the ray's surface).
+inline constexpr double kShadowClearance = 1e-3;
 
 inline constexpr double kInfinity = 1e20;  ///< Ipopt treats |bound| ≥ 1e19 as infinite
 
@@ -98,6 +144,10 @@ class SmoothingNlp {
   SmoothingNlp& operator=(const SmoothingNlp&) = delete;
 
   [[nodiscard]] int VariableCount() const { return n_vars_; }
+  /// Slack variables of elastic TCP tolerance rows: [SlackBegin(), VariableCount()).
+  [[nodiscard]] int SlackBegin() const { return slack_begin_; }
+  /// The objective's elastic penalty: elastic weight × Σ slacks (0 without slacks).
+  [[nodiscard]] double Penalty(const double* x) const;
   [[nodiscard]] int ConstraintCount() const { return n_rows_; }
   [[nodiscard]] int JacobianNonzeros() const { return n_jac_; }
   [[nodiscard]] int WaypointCount() const { return n_wp_; }
@@ -112,6 +162,8 @@ class SmoothingNlp {
   void Bounds(double* x_l, double* x_u, double* g_l, double* g_u) const;
   [[nodiscard]] const std::vector<double>& StartPoint() const { return x0_; }
   [[nodiscard]] RowKind KindOfRow(int row) const { return row_kind_[row]; }
+  /// One key per constraint row (RowKey).
+  [[nodiscard]] std::vector<RowKey> RowKeys() const;
   void JacobianStructure(int* rows, int* cols) const;
 
   [[nodiscard]] double Objective(const double* x) const;
@@ -147,6 +199,7 @@ class SmoothingNlp {
   /// variables) with bounds [lo, hi]; returns its index.
   int AddBlock(RowKind kind, int interval, int rows, bool base_only, double lo, double hi);
   void BuildStart(const DdpResult& seed);
+  void AddSlacks();
   int AddLinear(RowKind kind, std::initializer_list<std::pair<int, double>> terms, double lo,
                 double hi);
   [[nodiscard]] PointEval EvaluatePoint(const double* x, int interval, double s) const;
@@ -155,7 +208,8 @@ class SmoothingNlp {
   void EvalTcpTolerance(const Block& b, const double* x, double* g, double* jac) const;
   void EvalBaseRow(const Block& b, const double* x, double* g, double* jac) const;
   void EvalCollision(const Block& b, const double* x, double* g, double* jac, int slot) const;
-  void EvalForbidden(const Block& b, const double* x, double* g, double* jac) const;
+  void EvalForbidden(const Block& b, const double* x, double* g, double* jac, int slot) const;
+  void EvalShadow(const Block& b, const double* x, double* g, double* jac, int slot) const;
   /// Cost of interval i with its gradient on the 34 interval variables (may be null).
   [[nodiscard]] Cost IntervalCost(const double* x, int interval, double* grad34) const;
 
@@ -168,6 +222,8 @@ class SmoothingNlp {
   int n_vars_ = 0;
   int n_rows_ = 0;
   int n_jac_ = 0;
+  int slack_begin_ = 0;
+  int slack_jac0_ = 0;                 // first Jacobian entry of the slack columns
   std::vector<BaseMotionKind> kinds_;  // per waypoint (kStart first)
   std::vector<double> x0_;
   std::vector<double> x_l_, x_u_;
@@ -180,7 +236,9 @@ class SmoothingNlp {
   std::vector<int> block_vars_;  // flat: each block's variables
   std::unique_ptr<Executor> executor_;
   std::vector<Eigen::Vector2d> footprint_;
+  std::vector<int> shadow_bodies_;                              // robot bodies with a shadow row
   std::vector<std::unique_ptr<CollisionData>> collision_data_;  // one per evaluation thread
+  mutable std::vector<std::vector<double>> softmin_scratch_;    // per slot: (m, sum) per row
   mutable std::vector<double> g_scratch_;     // block values while computing the Jacobian
   mutable std::vector<double> grad_scratch_;  // per-interval cost gradients (34 each)
   mutable std::vector<Cost> cost_scratch_;    // per-interval costs

@@ -86,11 +86,12 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
     dist.resize(geometry.collision->Pairs().size());
   }
   const std::vector<Eigen::Vector2d> footprint = FootprintPoints(problem);
-  std::set<std::tuple<int, int, int>> have_c, have_f, add_c, add_f;
-  for (const GeometryRowSpec& r : geometry.collision_rows)
-    have_c.emplace(r.interval, r.sample, r.index);
-  for (const GeometryRowSpec& r : geometry.forbidden_rows)
-    have_f.emplace(r.interval, r.sample, r.index);
+  // Geometry rows cover a (interval, pair) or (interval, footprint point) at every sample.
+  const std::set<GeometryRowSpec> have_c(geometry.collision_rows.begin(),
+                                         geometry.collision_rows.end());
+  const std::set<GeometryRowSpec> have_f(geometry.forbidden_rows.begin(),
+                                         geometry.forbidden_rows.end());
+  std::set<GeometryRowSpec> add_c, add_f;
   const double margin = ps.collision_margin;
 
   for (int i = 1; i < n; ++i) {
@@ -146,7 +147,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
                     t, d, margin, detail);
           }
           if (d < margin + kNearContact) {
-            if (!have_c.count({i, k, pi})) add_c.emplace(i, k, pi);
+            if (!have_c.count({i, pi})) add_c.insert({i, pi});
           }
         }
       }
@@ -158,8 +159,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
           const double d = geometry.forbidden->SignedDistance(
               q[0] + c * b.x() - sn * b.y(), q[1] + sn * b.x() + c * b.y(), nullptr);
           if (d < kForbiddenClearance + kNearContact) {
-            if (!have_f.count({i, k, static_cast<int>(f)}))
-              add_f.emplace(i, k, static_cast<int>(f));
+            if (!have_f.count({i, static_cast<int>(f)})) add_f.insert({i, static_cast<int>(f)});
           }
         }
       }
@@ -231,8 +231,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       out.Add("shadow", wps[n - 1].t, 0.0, 0.0, "the robot shades the target at the last waypoint");
     }
   }
-  for (const auto& [i, k, p] : add_c) report.missing_collision.push_back({i, k, p});
-  for (const auto& [i, k, p] : add_f) report.missing_forbidden.push_back({i, k, p});
+  report.missing_collision.assign(add_c.begin(), add_c.end());
+  report.missing_forbidden.assign(add_f.begin(), add_f.end());
   return report;
 }
 
