@@ -63,3 +63,4 @@ target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:opti
 add_dependencies(check_cli_test optiwb)
 
 add_subdirectory(capi)
+add_subdirectory(viz)

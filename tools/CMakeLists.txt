@@ -1,1 +1,3 @@
+add_subdirectory(replay)
+add_subdirectory(viz)
 add_subdirectory(cli)

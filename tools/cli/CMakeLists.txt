@@ -3,3 +3,6 @@ add_executable(optiwb main.cpp demo_command.cpp check_command.cpp check_scenario
 # `plan` goes through the C API (liboptiwb); the other subcommands use the engine directly.
 target_link_libraries(optiwb PRIVATE owb_engine owb_capi CLI11::CLI11 owb_warnings)
 target_link_libraries(optiwb PRIVATE nlohmann_json::nlohmann_json)
+# plot, replay, export (issue 7): presentation support in tools/viz.
+target_sources(optiwb PRIVATE plot_command.cpp replay_command.cpp export_command.cpp viz_inputs.cpp)
+target_link_libraries(optiwb PRIVATE owb_viz)

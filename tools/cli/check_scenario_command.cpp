@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "ddp/lattice_estimate.hpp"
+#include "io/environment_reader.hpp"
 #include "io/occupancy_map.hpp"
 #include "io/scenario_reader.hpp"
 
@@ -14,22 +15,6 @@ namespace owb::cli {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
-const char* ShapeName(ObstacleShape s) {
-  switch (s) {
-    case ObstacleShape::kBox:
-      return "box";
-    case ObstacleShape::kSphere:
-      return "sphere";
-    case ObstacleShape::kCylinder:
-      return "cylinder";
-    case ObstacleShape::kCapsule:
-      return "capsule";
-    case ObstacleShape::kMesh:
-      return "mesh";
-  }
-  return "?";
-}
 
 struct Appender {
   std::string text;
@@ -69,8 +54,8 @@ std::string ScenarioSummary(const Problem& p) {
   out("obstacles  %zu\n", env.obstacles.size());
   for (const Obstacle& o : env.obstacles) {
     const Eigen::Vector3d c = o.X_WO.translation();
-    out("  %-12s %-8s centre (%.3f, %.3f, %.3f)", o.id.c_str(), ShapeName(o.shape), c.x(), c.y(),
-        c.z());
+    out("  %-12s %-8s centre (%.3f, %.3f, %.3f)", o.id.c_str(), io::ObstacleShapeName(o.shape),
+        c.x(), c.y(), c.z());
     if (o.shape == ObstacleShape::kMesh) out(", %zu vertices", o.vertices.size());
     if (o.shape != ObstacleShape::kBox && o.shape != ObstacleShape::kMesh)
       out(", r %.3f", o.radius);

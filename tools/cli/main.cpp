@@ -9,6 +9,7 @@
 #include "check_scenario_command.hpp"
 #include "demo_command.hpp"
 #include "plan_command.hpp"
+#include "viz_commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"optiwb: optimal whole-body trajectories for mobile manipulators"};
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
   owb::cli::AddCheckCommand(app, &exit_code);
   owb::cli::AddCheckScenarioCommand(app, &exit_code);
   owb::cli::AddPlanCommand(app, &exit_code);
+  owb::cli::AddPlotCommand(app, &exit_code);
+  owb::cli::AddReplayCommand(app, &exit_code);
+  owb::cli::AddExportCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -267,4 +267,20 @@ Environment ReadEnvironment(const nlohmann::json& j, const std::string& path,
   return env;
 }
 
+const char* ObstacleShapeName(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::kBox:
+      return "box";
+    case ObstacleShape::kSphere:
+      return "sphere";
+    case ObstacleShape::kCylinder:
+      return "cylinder";
+    case ObstacleShape::kCapsule:
+      return "capsule";
+    case ObstacleShape::kMesh:
+      return "mesh";
+  }
+  return "?";
+}
+
 }  // namespace owb::io

@@ -13,6 +13,9 @@ namespace owb::io {
 Environment ReadEnvironment(const nlohmann::json& j, const std::string& path,
                             const std::string& base_dir);
 
+/// The scenario file's name of an obstacle shape (files.md): "box", "sphere", ...
+const char* ObstacleShapeName(ObstacleShape shape);
+
 /// `file` if absolute (or base_dir is empty), else base_dir/file.
 std::string ResolvePath(const std::string& base_dir, const std::string& file);
 
