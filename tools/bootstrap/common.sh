@@ -7,6 +7,12 @@ owb_install_missing() {
   while read -r pkg; do
     pkg="${pkg%%#*}"; pkg="$(echo "$pkg" | tr -d '[:space:]')"
     [ -z "$pkg" ] && continue
+    # "package|command": also satisfied by that command on PATH (npm ships inside NodeSource's
+    # nodejs; installing Debian's npm beside it would fight over nodejs).
+    if [ "${pkg#*|}" != "$pkg" ]; then
+      command -v "${pkg#*|}" >/dev/null 2>&1 && continue
+      pkg="${pkg%%|*}"
+    fi
     if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
       missing+=("$pkg")
     fi

@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # Quick start, second command: install what is missing, build (dev preset), run the test suite.
-# Extra arguments go to ctest (e.g. -L unit, or -LE slow).
+# Extra arguments go to ctest (e.g. -L unit, or -LE slow). Without arguments the browser tests
+# (label browser, outside the default preset) run too; OWB_SKIP_BROWSER=1 leaves them out where
+# no browser can be installed.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 owb_install_missing
 owb_build dev
 cd "$OWB_ROOT"
 ctest --preset dev "$@"
+if [ $# -eq 0 ] && [ "${OWB_SKIP_BROWSER:-0}" != "1" ]; then
+  ctest --test-dir build/dev -L browser --output-on-failure --timeout 900
+fi
