@@ -4,6 +4,7 @@
 // and the transition count, on every interval of the layers built from a scenario.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "ddp/feasibility.hpp"
@@ -126,28 +127,52 @@ TEST(RelaxMatchesReference, DenseWithoutBaseLimits) {
   EXPECT_GT(ExpectRelaxEqualsReference(p), 0);
 }
 
-// The feasibility stage's skeleton points equal the kernel's forward kinematics to rounding.
-TEST(NodeSkeletonPoints, MatchForwardSkeleton) {
-  const RobotModel robot = MakeAnalog1Iiwa14();
-  const kern::SrsArm arm = robot.Arm();
-  std::uint64_t state = 12345;
-  const auto uniform = [&] {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(state >> 11) * 0x1.0p-53;
-  };
-  for (int trial = 0; trial < 1000; ++trial) {
-    kern::ArmQ q;
-    for (int j = 0; j < kern::kArmDof; ++j) q[j] = (2.0 * uniform() - 1.0) * 3.0;
-    kern::ArmSkeleton sk;
-    kern::ForwardSkeleton(arm, q, &sk);
-    const auto p = NodeSkeletonPoints(arm, q, robot.tool_length);
-    const Eigen::Vector3d tcp = sk.p_MF + robot.tool_length * sk.R_MF.col(2);
-    EXPECT_EQ(p[0], Eigen::Vector3d::Zero());
-    EXPECT_LT((p[1] - sk.p_MS).norm(), 1e-14);
-    EXPECT_LT((p[2] - sk.p_ME).norm(), 1e-14);
-    EXPECT_LT((p[3] - sk.p_MW).norm(), 1e-14);
-    EXPECT_LT((p[4] - sk.p_MF).norm(), 1e-14);
-    EXPECT_LT((p[5] - tcp).norm(), 1e-14);
+// The candidate enumeration (headings marked per cell, read out in order) equals the plain
+// one: every heading's annulus cells, sorted by (k, l, m).
+TEST(EnumerateCandidates, EqualsSortedPerHeadingAnnuli) {
+  for (const double xy : {0.05, 0.1, 0.2}) {
+    Problem p = test::LoadScenario("analog1_paper");
+    p.planner.lattice.xy_step = xy;
+    p.planner.lattice.heading_step = 2.0 * xy;
+    const Lattice lattice = MakeLattice(p);
+    const kern::SrsArm arm = p.robot.Arm();
+    for (int i = 0; i < static_cast<int>(p.task.waypoints.size()); i += 13) {
+      std::vector<LatticePose> got;
+      EnumerateCandidates(p, lattice, i, &got);
+      // Reference: the reach annulus test of every region pose (lattice.cpp's rule).
+      const Waypoint& wp = p.task.waypoints[i];
+      const Eigen::Vector3d p_WW = wp.p - (p.robot.tool_length + arm.d_wf) *
+                                              (wp.quat.normalized().toRotationMatrix().col(2));
+      const Eigen::Vector3d c_B =
+          p.robot.X_BM.translation() + p.robot.X_BM.linear() * Eigen::Vector3d(0.0, 0.0, arm.d_bs);
+      const double q4 = std::max(std::abs(arm.q_min[3]), std::abs(arm.q_max[3]));
+      const double r_lo = std::sqrt(arm.d_se * arm.d_se + arm.d_ew * arm.d_ew +
+                                    2.0 * arm.d_se * arm.d_ew * std::cos(q4));
+      const double r_hi = arm.d_se + arm.d_ew;
+      const double dz = p_WW.z() - c_B.z();
+      const double hi2 = (r_hi + 1e-6) * (r_hi + 1e-6) - dz * dz;
+      const double lo = std::max(0.0, r_lo - 1e-6);
+      const double lo2 = lo * lo - dz * dz;
+      std::vector<LatticePose> want;
+      for (std::int32_t k = lattice.k_min; k <= lattice.k_max; ++k) {
+        for (std::int32_t l = lattice.l_min; l <= lattice.l_max; ++l) {
+          for (std::int32_t m = 0; m < lattice.n_headings; ++m) {
+            const double h = lattice.Heading(m);
+            const double cx = p_WW.x() - (std::cos(h) * c_B.x() - std::sin(h) * c_B.y());
+            const double cy = p_WW.y() - (std::sin(h) * c_B.x() + std::cos(h) * c_B.y());
+            const double ex = lattice.X(k) - cx;
+            const double ey = lattice.Y(l) - cy;
+            const double r2 = ex * ex + ey * ey;
+            if (r2 <= hi2 && r2 >= lo2) want.push_back({k, l, m});
+          }
+        }
+      }
+      ASSERT_EQ(got.size(), want.size()) << "xy " << xy << " waypoint " << i;
+      for (std::size_t n = 0; n < got.size(); ++n) {
+        ASSERT_TRUE(got[n].k == want[n].k && got[n].l == want[n].l && got[n].m == want[n].m)
+            << "xy " << xy << " waypoint " << i << " candidate " << n;
+      }
+    }
   }
 }
 

@@ -26,35 +26,6 @@ enum Count : int {
 
 }  // namespace
 
-// The skeleton points of a node in M (mount, S, E, W, F, TCP; ArmPoint order) from the compact
-// form of robot.md: each link direction is R_M,k·e_z, rotated vector-wise right to left
-// (6 sincos, no 3×3 products); the flange z axis R_MF·e_z equals R_M,6·e_z (a7 turns about it),
-// so the tool lies on the wrist axis. The same points as kern::ForwardSkeleton to rounding.
-std::array<Eigen::Vector3d, 6> NodeSkeletonPoints(const kern::SrsArm& arm, const kern::ArmQ& q,
-                                                  double tool_length) {
-  std::array<double, 6> c;
-  std::array<double, 6> s;
-  for (int j = 0; j < 6; ++j) {
-    c[j] = std::cos(q[j]);
-    s[j] = std::sin(q[j]);
-  }
-  const auto rz = [&](int j, Eigen::Vector3d v) {
-    return Eigen::Vector3d(c[j] * v.x() - s[j] * v.y(), s[j] * v.x() + c[j] * v.y(), v.z());
-  };
-  const auto ry = [&](double cj, double sj, Eigen::Vector3d v) {
-    return Eigen::Vector3d(cj * v.x() + sj * v.z(), v.y(), -sj * v.x() + cj * v.z());
-  };
-  const Eigen::Vector3d u2 = rz(0, Eigen::Vector3d(s[1], 0.0, c[1]));
-  const Eigen::Vector3d u4 = rz(0, ry(c[1], s[1], rz(2, Eigen::Vector3d(-s[3], 0.0, c[3]))));
-  const Eigen::Vector3d u6 =
-      rz(0, ry(c[1], s[1], rz(2, ry(c[3], -s[3], rz(4, Eigen::Vector3d(s[5], 0.0, c[5]))))));
-  const Eigen::Vector3d p_S(0.0, 0.0, arm.d_bs);
-  const Eigen::Vector3d p_E = p_S + arm.d_se * u2;
-  const Eigen::Vector3d p_W = p_E + arm.d_ew * u4;
-  const Eigen::Vector3d p_F = p_W + arm.d_wf * u6;
-  return {Eigen::Vector3d::Zero(), p_S, p_E, p_W, p_F, p_F + tool_length * u6};
-}
-
 void SetCandidates(const Problem& problem, const Lattice& lattice, const LayerSpec& spec,
                    LayerScratch* s) {
   const Task& task = problem.task;
@@ -160,7 +131,11 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
         if (!alive[k]) continue;
         kern::ArmQ q;
         for (int j = 0; j < kern::kArmDof; ++j) q[j] = s->q[j][base + k];
-        const std::array<Eigen::Vector3d, 6> p_M = NodeSkeletonPoints(arm, q, robot.tool_length);
+        kern::ArmSkeleton sk;
+        kern::ForwardSkeleton(arm, q, &sk);
+        const Eigen::Vector3d p_MT = sk.p_MF + robot.tool_length * sk.R_MF.col(2);
+        const std::array<Eigen::Vector3d, 6> p_M = {
+            Eigen::Vector3d::Zero(), sk.p_MS, sk.p_ME, sk.p_MW, sk.p_MF, p_MT};
         std::array<Eigen::Vector3d, 6> p_B;
         std::array<Eigen::Vector3d, 6> p_W;
         for (int a = 0; a < 6; ++a) {

@@ -5,7 +5,6 @@
 // σ·ζ_TV·w_i.
 #pragma once
 
-#include <Eigen/Core>
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -38,12 +37,6 @@ struct LayerSpec {
   bool last = false;
   double weight = 0.0;  ///< w_i of the rectangle rule, s
 };
-
-/// The arm's skeleton points of a node in the mount frame M, in ArmPoint order (mount origin,
-/// S, E, W, F, TCP), by vector rotations of the compact form: kern::ForwardSkeleton's points
-/// to rounding, at a fraction of its cost (no 3×3 products).
-std::array<Eigen::Vector3d, 6> NodeSkeletonPoints(const kern::SrsArm& arm, const kern::ArmQ& q,
-                                                  double tool_length);
 
 /// Fills scratch.candidates/x/y/h for the waypoint: the lattice poses of the reach annulus,
 /// or the exact start/goal base pose when the task gives one.
