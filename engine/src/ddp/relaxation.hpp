@@ -41,14 +41,9 @@ struct RelaxStats {
   std::int64_t transitions = 0;  ///< (source node, target node) pairs evaluated
 };
 
-/// Scratch of Relax, reused between intervals: per target pose the transition counts; per
-/// source pose its reachable nodes, their cheapest cost and their joint intervals (the bounds
-/// that decide whole groups of pairs, see relaxation.cpp).
+/// Per-target-pose scratch (transition counts), sized by the caller before the loops.
 struct RelaxScratch {
   std::vector<std::int64_t> pose_transitions;
-  std::vector<std::int32_t> src_reach;
-  std::vector<double> src_from_min;
-  std::array<std::vector<double>, kern::kArmDof> src_lo, src_hi;
 };
 
 /// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
@@ -57,8 +52,7 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
                  const StopToken& stop, RelaxScratch* scratch, Layer* dst);
 
 /// The serial reference of Relax: every source node against every target node with
-/// EvaluateMove and the plain scalar pair test, no stencil, no grid, no bounds (tests compare
-/// the two bit for bit).
+/// EvaluateMove, no stencil, no grid (tests compare the two bit for bit).
 RelaxStats RelaxReference(const IntervalRules& rules, const Layer& src, const NodeChecks& checks,
                           Layer* dst);
 
