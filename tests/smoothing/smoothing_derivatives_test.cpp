@@ -194,7 +194,9 @@ TEST(SmoothingDerivatives, ShadowRowsAtTheLastWaypoint) {
   ASSERT_TRUE(collision.ShadowActive());
   SmoothingGeometry g;
   g.collision = &collision;
+  g.elastic_tcp = 10.0;  // slack columns and the penalty gradient are checked too
   const SmoothingNlp nlp(p, test::RawSeed(p, bases), g);
+  EXPECT_GT(nlp.VariableCount(), nlp.SlackBegin());
   int shadow_rows = 0;
   for (int r = 0; r < nlp.ConstraintCount(); ++r)
     shadow_rows += nlp.KindOfRow(r) == RowKind::kShadow;

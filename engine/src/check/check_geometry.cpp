@@ -99,7 +99,9 @@ Eigen::Vector3d Convex::CoreSupport(const Eigen::Vector3d& d) const {
 namespace {
 
 struct Simplex {
-  std::array<Eigen::Vector3d, 4> p;
+  // Zeroed: Eigen leaves vectors uninitialised, and GCC 12 at -O3 warns about the unused ones.
+  std::array<Eigen::Vector3d, 4> p = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                      Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   int n = 0;
 };
 

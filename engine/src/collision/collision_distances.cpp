@@ -1,5 +1,6 @@
 // Signed distances with witness points for the smoothing stage (problem.md §6): every pair of
 // CollisionModel::Pairs(), conventions and gradients in collision_model.hpp.
+#include <cmath>
 #include <limits>
 
 #include "collision/collision_model.hpp"
@@ -61,10 +62,8 @@ void CollisionModel::PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB,
             std::numeric_limits<double>::infinity(), data, std::span<PairDistance>(out, 1));
 }
 
-void CollisionModel::ShadowSignedDistance(int body, const Eigen::Isometry3d& X_WB,
-                                          const ArmPoints& p_W, CollisionData* data,
-                                          PairDistance* out) const {
-  const Shape sa = BodyShapeW(body, X_WB, p_W);
+void CollisionModel::ShapeToRay(int body, const Shape& shape, CollisionData* data,
+                                PairDistance* out) const {
   Shape ray;
   ray.type = collision_detail::ShapeType::kCapsule;
   ray.cap = {ray_a_, ray_b_, 0.0};
@@ -72,13 +71,19 @@ void CollisionModel::ShadowSignedDistance(int body, const Eigen::Isometry3d& X_W
   CollisionCounters& c = data->counters;
   ++c.narrow_phase_calls;
   kern::Witness w;
-  collision_detail::ShapeWitness(sa, ray, *impl_, &c.fcl_calls, &w);
+  collision_detail::ShapeWitness(shape, ray, *impl_, &c.fcl_calls, &w);
   out->distance = w.distance;
   out->p_a_W = w.p_a;
   out->p_b_W = w.p_b;
   out->normal_W = w.normal;
   out->s_a = bodies_[body].arm ? w.s : 0.0;
   out->s_b = 0.0;
+}
+
+void CollisionModel::ShadowSignedDistance(int body, const Eigen::Isometry3d& X_WB,
+                                          const ArmPoints& p_W, CollisionData* data,
+                                          PairDistance* out) const {
+  ShapeToRay(body, BodyShapeW(body, X_WB, p_W), data, out);
 }
 
 }  // namespace owb

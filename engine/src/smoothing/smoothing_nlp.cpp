@@ -46,13 +46,14 @@ SmoothingNlp::SmoothingNlp(const Problem& problem, const DdpResult& seed,
   BuildStart(seed);
   BuildLinearRows();
   BuildBlocks();
+  ResizeGeometryScratch();  // AddSlacks evaluates rows
   AddSlacks();
-  ResizeGeometryScratch();
 }
 
 void SmoothingNlp::AddSlacks() {
   slack_begin_ = n_vars_;
   slack_jac0_ = n_jac_;
+  slack_weight_.clear();
   if (!(geometry_.elastic_tcp > 0.0)) return;
   std::vector<double> g;
   for (Block& b : blocks_) {
@@ -60,11 +61,13 @@ void SmoothingNlp::AddSlacks() {
     g.assign(static_cast<std::size_t>(b.rows), 0.0);
     EvalBlock(b, x0_.data(), g.data(), nullptr, 0);
     b.slack0 = n_vars_;
+    b.slack_sign = 1.0;
     for (int r = 0; r < b.rows; ++r) {
       // Start where the row holds with a little room: g - s = hi - 0.1.
-      x0_.push_back(std::max(0.0, g[r] - g_u_[b.row0 + r] + 0.1));
+      x0_.push_back(std::max(0.0, g[r] - g_u_[b.row0 + r]) + 0.1);
       x_l_.push_back(0.0);
       x_u_.push_back(kInfinity);
+      slack_weight_.push_back(geometry_.elastic_tcp);
     }
     n_vars_ += b.rows;
     n_jac_ += b.rows;

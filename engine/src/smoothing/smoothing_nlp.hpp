@@ -98,9 +98,9 @@ struct SmoothingGeometry {
   /// constraint active) did not keep the target lit.
   bool fix_last = false;
   /// Add the shadow rows of the arm bodies (when `collision` has the shadow constraint
-  /// active). Rover bodies get none: their box/cylinder–segment distances have kinks where
-  /// the witness features change, and with them Ipopt did not converge on analog1_paper; a
-  /// rover that shades the target is left to fix_last.
+  /// active). Rover bodies get none: with rows for them (exact box/cylinder–segment distances,
+  /// or those of capsules around the bodies, elastic or not) Ipopt did not converge on
+  /// analog1_paper; a rover that shades the target is left to fix_last.
   bool shadow = true;
   /// > 0: the TCP tolerance rows are elastic, g_r(x) - s_r ≤ 1 with a slack variable
   /// s_r ≥ 0 each, and the objective adds this weight times Σ s_r (an exact ℓ1 penalty for a
@@ -144,9 +144,9 @@ class SmoothingNlp {
   SmoothingNlp& operator=(const SmoothingNlp&) = delete;
 
   [[nodiscard]] int VariableCount() const { return n_vars_; }
-  /// Slack variables of elastic TCP tolerance rows: [SlackBegin(), VariableCount()).
+  /// Slack variables of elastic rows: [SlackBegin(), VariableCount()).
   [[nodiscard]] int SlackBegin() const { return slack_begin_; }
-  /// The objective's elastic penalty: elastic weight × Σ slacks (0 without slacks).
+  /// The objective's elastic penalty: Σ weight × slack (0 without slacks).
   [[nodiscard]] double Penalty(const double* x) const;
   [[nodiscard]] int ConstraintCount() const { return n_rows_; }
   [[nodiscard]] int JacobianNonzeros() const { return n_jac_; }
@@ -237,6 +237,7 @@ class SmoothingNlp {
   std::unique_ptr<Executor> executor_;
   std::vector<Eigen::Vector2d> footprint_;
   std::vector<int> shadow_bodies_;                              // robot bodies with a shadow row
+  std::vector<double> slack_weight_;                            // per slack variable
   std::vector<std::unique_ptr<CollisionData>> collision_data_;  // one per evaluation thread
   mutable std::vector<std::vector<double>> softmin_scratch_;    // per slot: (m, sum) per row
   mutable std::vector<double> g_scratch_;     // block values while computing the Jacobian
