@@ -3,6 +3,7 @@
 // result and the scenario: series lengths, marker counts, axis ranges. Never pixels.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
@@ -296,6 +297,49 @@ TEST(PlotCli, AResultOfAnotherScenarioIsBadInput) {
                                                 WorkDir() + "-other 2>/dev/null"),
             2);
   EXPECT_FALSE(fs::exists(WorkDir() + "-other/figures.json"));
+}
+
+}  // namespace
+}  // namespace owb
+
+namespace owb {
+namespace {
+
+// Both stages drawn: straight_line plans `optimal` (smoothed trajectory of its own).
+TEST(PlotStraightLine, SmoothedSeriesBesideTheDdp) {
+  const std::string dir = WorkDir() + "-straight_line";
+  const std::string scenario = OWB_SOURCE_DIR "/scenarios/straight_line/scenario.json";
+  const std::string result_path = dir + "/result.json";
+  fs::create_directories(dir);
+  const std::string plan =
+      std::string(OWB_OPTIWB) + " plan " + scenario + " -o " + result_path + " -q";
+  const int plan_rc = WEXITSTATUS(std::system(plan.c_str()));
+  ASSERT_TRUE(plan_rc == 0 || plan_rc == 4) << plan;
+  Problem problem;
+  PlanResult result;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioFile(scenario, &problem, &error)) << error;
+  ASSERT_TRUE(ReadResultFile(result_path, &result, &error)) << error;
+  if (!viz::HasOwnSmoothed(result))
+    GTEST_SKIP() << "straight_line did not smooth: " << result.message;
+  const std::string plot = std::string(OWB_OPTIWB) + " plot " + result_path + " --scenario " +
+                           scenario + " -o " + dir + " --formats png";
+  ASSERT_EQ(std::system(plot.c_str()), 0) << plot;
+  std::ifstream in(dir + "/figures.json");
+  const Json figures = Json::parse(in);
+  EXPECT_EQ(figures["trajectories"], Json::array({"ddp", "smoothed"}));
+  const int n = static_cast<int>(result.smoothed.trajectory.t.size());
+  for (const Json& ax : figures["figures"]["joints"]["axes"]) {
+    const std::string name =
+        ax["title"].get<std::string>().substr(0, ax["title"].get<std::string>().find(' '));
+    ASSERT_TRUE(ax["artists"].contains("smoothed:" + name)) << name;
+    EXPECT_EQ(ax["artists"]["smoothed:" + name]["points"], n) << name;
+  }
+  const Json& cost = figures["figures"]["cost"]["axes"];
+  EXPECT_EQ(cost[0]["artists"]["smoothed_tv"]["points"], n);
+  EXPECT_EQ(cost[2]["artists"]["smoothed_cumulative"]["points"], n);
+  EXPECT_EQ(figures["figures"]["task_3d"]["axes"][0]["artists"]["smoothed_tcp"]["points"], n);
+  fs::remove_all(dir);
 }
 
 }  // namespace
