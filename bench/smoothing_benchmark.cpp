@@ -123,13 +123,18 @@ void BM_Smoothing(benchmark::State& state) {
                                   : owb::SmoothingHessian::kFiniteDifference;
   c.threads = static_cast<int>(state.range(1));
   if (const char* e = std::getenv("OWB_IPOPT_PRINT")) c.print_level = std::atoi(e);  // diagnosis
+  // range(2) = 0: the same problem and seed with the shadow constraint off in the smoothing
+  // (analog1_paper's shadow binds at the last waypoint: this shows what the rest costs).
+  owb::Problem problem = f.problem;
+  problem.planner.constraints.shadow = state.range(2) != 0;
   owb::SmoothingOutcome out;
-  for (auto _ : state) out = owb::SmoothTrajectory(f.problem, f.seed, c);
+  for (auto _ : state) out = owb::SmoothTrajectory(problem, f.seed, c);
   const owb::SmoothingStats& s = out.stats;
   state.SetLabel(out.smoothed.solver.status +
                  (out.success ? " ok" : " FAILED: " + out.smoothed.solver.message));
   state.counters["threads"] = c.threads;
   state.counters["iterations"] = s.iterations;
+  state.counters["rounds"] = s.rounds;
   state.counters["ms_per_iter"] = 1e3 * s.time_per_iteration_s;
   state.counters["eval_share"] = s.time_solver_s > 0 ? s.time_evaluations_s / s.time_solver_s : 0.0;
   state.counters["total_s"] = s.time_total_s;
@@ -144,13 +149,15 @@ void BM_Smoothing(benchmark::State& state) {
   state.counters["snv_seed"] = out.seed_cost.snv;
 }
 
-// range(0): 0 limited-memory, 1 finite-difference Hessian; range(1): evaluation threads.
+// range(0): 0 limited-memory, 1 finite-difference Hessian; range(1): evaluation threads;
+// range(2): shadow constraint on (1) or off (0).
 BENCHMARK(BM_Smoothing)
-    ->ArgNames({"fd_hessian", "threads"})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->ArgNames({"fd_hessian", "threads", "shadow"})
+    ->Args({0, 1, 1})
+    ->Args({0, 2, 1})
+    ->Args({0, 1, 0})
+    ->Args({0, 2, 0})
+    ->Args({1, 1, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -58,6 +58,9 @@ owb_add_test(binding_test LABELS scenario SOURCES
 )
 target_link_libraries(binding_test PRIVATE nlohmann_json::nlohmann_json)
 
+owb_add_test(smoothing_scenario_test LABELS scenario SOURCES smoothing/smoothing_scenario_test.cpp)
+target_link_libraries(smoothing_scenario_test PRIVATE nlohmann_json::nlohmann_json)
+
 owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)
 target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:optiwb>")
 add_dependencies(check_cli_test optiwb)

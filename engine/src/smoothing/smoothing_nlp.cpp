@@ -63,8 +63,10 @@ void SmoothingNlp::AddSlacks() {
     b.slack0 = n_vars_;
     b.slack_sign = 1.0;
     for (int r = 0; r < b.rows; ++r) {
-      // Start where the row holds with a little room: g - s = hi - 0.1.
-      x0_.push_back(std::max(0.0, g[r] - g_u_[b.row0 + r]) + 0.1);
+      // Start where the row holds with a little room: g - s ≤ hi - 0.1. (The result is
+      // sensitive to the start: with s = max(0, g - hi) + 0.1 analog1_paper's round 0 ended in
+      // a worse local optimum, 2.014 instead of 1.686.)
+      x0_.push_back(std::max(0.0, g[r] - g_u_[b.row0 + r] + 0.1));
       x_l_.push_back(0.0);
       x_u_.push_back(kInfinity);
       slack_weight_.push_back(geometry_.elastic_tcp);
