@@ -48,33 +48,43 @@ set_tests_properties(capi_consumer PROPERTIES PASS_REGULAR_EXPRESSION
 
 set(OWB_CAPI_TESTS capi_c_test capi_test capi_example_c capi_consumer)
 
+# Under the sanitizer presets: TSan with tests/tsan.supp (TBB's joins are invisible to it); the
+# Python scripts get the sanitizer runtime preloaded into the interpreter (python3 is not
+# instrumented; ctypes loads an instrumented liboptiwb).
+set(OWB_PYTHON_PRELOAD)
+set(OWB_CAPI_ENV)
+if(CMAKE_C_FLAGS MATCHES "-fsanitize=[a-z,]*address")
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE OWB_SANITIZER_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(OWB_CAPI_ENV "ASAN_OPTIONS=detect_leaks=0")  # the interpreter's own allocations
+elseif(CMAKE_C_FLAGS MATCHES "-fsanitize=thread")
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libtsan.so
+    OUTPUT_VARIABLE OWB_SANITIZER_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(OWB_CAPI_ENV "TSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/tsan.supp")
+endif()
+if(OWB_SANITIZER_RUNTIME)
+  set(OWB_PYTHON_PRELOAD ${CMAKE_CURRENT_SOURCE_DIR}/run_preloaded.py ${OWB_SANITIZER_RUNTIME})
+endif()
+
 if(Python3_Interpreter_FOUND)
   add_test(NAME capi_symbols COMMAND Python3::Interpreter
     ${CMAKE_CURRENT_SOURCE_DIR}/check_symbols.py $<TARGET_FILE:owb_capi>
     ${PROJECT_SOURCE_DIR}/engine/include/optiwb.h)
-  add_test(NAME capi_example_python COMMAND Python3::Interpreter
+  add_test(NAME capi_example_python COMMAND Python3::Interpreter ${OWB_PYTHON_PRELOAD}
     ${PROJECT_SOURCE_DIR}/examples/python/plan.py $<TARGET_FILE:owb_capi>
     ${OWB_SCENARIOS}/straight_line/scenario.json)
   set_tests_properties(capi_example_python PROPERTIES
     PASS_REGULAR_EXPRESSION "status (optimal|ddp_only) \\([0-9]+ progress calls, last 1\\)")
+  if(OWB_CAPI_ENV)
+    set_tests_properties(capi_example_python PROPERTIES ENVIRONMENT "${OWB_CAPI_ENV}")
+  endif()
   add_test(NAME cli_plan_test COMMAND Python3::Interpreter
     ${CMAKE_CURRENT_SOURCE_DIR}/cli_plan_test.py $<TARGET_FILE:optiwb> ${OWB_SCENARIOS}
     ${OWB_CAPI_TMP})
   list(APPEND OWB_CAPI_TESTS capi_symbols capi_example_python cli_plan_test)
-  # python3 is not built with the sanitizers: their runtime must be loaded first.
-  if(CMAKE_C_FLAGS MATCHES "-fsanitize=[a-z,]*address")
-    set(OWB_SANITIZER_RUNTIME libasan.so)
-    set(OWB_SANITIZER_ENV "ASAN_OPTIONS=detect_leaks=0")
-  elseif(CMAKE_C_FLAGS MATCHES "-fsanitize=thread")
-    set(OWB_SANITIZER_RUNTIME libtsan.so)
-    set(OWB_SANITIZER_ENV "TSAN_OPTIONS=report_bugs=1")
-  endif()
-  if(OWB_SANITIZER_RUNTIME)
-    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=${OWB_SANITIZER_RUNTIME}
-      OUTPUT_VARIABLE OWB_SANITIZER_PATH OUTPUT_STRIP_TRAILING_WHITESPACE)
-    set_tests_properties(capi_example_python PROPERTIES
-      ENVIRONMENT "LD_PRELOAD=${OWB_SANITIZER_PATH};${OWB_SANITIZER_ENV}")
-  endif()
+endif()
+if(CMAKE_C_FLAGS MATCHES "-fsanitize=thread")
+  set_tests_properties(${OWB_CAPI_TESTS} PROPERTIES ENVIRONMENT "${OWB_CAPI_ENV}")
 endif()
 set_tests_properties(${OWB_CAPI_TESTS} PROPERTIES LABELS "${OWB_CAPI_LABELS}")
 add_dependencies(capi_test optiwb)
