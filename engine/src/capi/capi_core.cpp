@@ -238,8 +238,8 @@ int owb_solve(const owb_problem* problem, const owb_options* options, owb_result
     }
     auto r = std::make_unique<owb_result>();
     r->result = owb::Plan(problem->problem, controls);
-    // The header promises a last call at 1 whatever the outcome; the planner makes it only
-    // after a DDP plan.
+    // The header promises a last call at 1 whatever the outcome; Plan() makes it on its
+    // normal paths, this covers the rest (e.g. refused by the memory budget).
     if (opt.progress != nullptr && last_fraction < 1.0) opt.progress(1.0, opt.user_data);
     *out = r.release();
     return static_cast<int>(OWB_STATUS_OK);

@@ -64,6 +64,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
     result.status = ddp.status;
     result.message = ddp.message;
     result.stats.time_s.total = std::chrono::duration<double>(Clock::now() - t_start).count();
+    if (controls.progress) controls.progress(1.0);  // the plan is over, whatever its status
     return result;
   }
   result.has_ddp = true;
@@ -96,10 +97,9 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
     } else if (so.time_limit) {
       why_not = "time limit reached during smoothing";
     } else if (!so.success) {
+      // The stage's message says why (validation, cost, Ipopt) and what earlier rounds ended with.
       why_not = "smoothing did not succeed (" + so.smoothed.solver.status + ")";
-      if (!so.violations.empty()) {
-        why_not += ": " + so.violations.front().constraint + " " + so.violations.front().detail;
-      }
+      if (!so.smoothed.solver.message.empty()) why_not += ": " + so.smoothed.solver.message;
     } else {
       result.smoothed = std::move(so.smoothed);
       const auto t_check = Clock::now();
