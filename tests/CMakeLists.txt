@@ -67,3 +67,6 @@ add_dependencies(check_cli_test optiwb)
 
 add_subdirectory(capi)
 add_subdirectory(viz)
+
+add_subdirectory(reliability)
+add_subdirectory(fuzz)
