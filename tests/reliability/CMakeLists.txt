@@ -1,6 +1,6 @@
 # Reliability tests (issue 8): numeric edge cases (label unit) and the property test over seeded
 # random scenarios (label scenario). The fuzz targets are in tests/fuzz (preset `fuzz`).
-owb_add_test(reliability_edge_test LABELS unit SOURCES edge_cases_test.cpp)
+owb_add_test(reliability_edge_test LABELS unit SOURCES edge_cases_test.cpp fuzz_regressions_test.cpp)
 target_link_libraries(reliability_edge_test PRIVATE nlohmann_json::nlohmann_json)
 
 owb_add_test(reliability_property_test LABELS scenario SOURCES property_test.cpp)

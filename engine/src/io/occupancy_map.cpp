@@ -1,6 +1,7 @@
 // Occupancy maps of files.md `occupancy_map` (ROS map_server conventions, see the header).
 #include "io/occupancy_map.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -134,7 +135,8 @@ class PgmParser {
       Fail(file_, "maxval must be in [1, 65535] (got " + std::to_string(img.maxval) + ")");
     }
     const std::size_t n = static_cast<std::size_t>(img.width * img.height);
-    img.pixels.resize(n);
+    // The raster is allocated only for what the file can hold: a 20-byte header claiming 5e7
+    // pixels must fail as truncated, not first allocate and zero 200 MB (found by fuzzing).
     if (binary) {
       // Exactly one whitespace byte separates the header from the raster.
       if (pos_ >= d_.size() || !IsSpace(d_[pos_])) At(pos_, "expected whitespace after maxval");
@@ -144,6 +146,7 @@ class PgmParser {
         At(d_.size(), "image data truncated (expected " + std::to_string(n * bpp) +
                           " bytes of raster, got " + std::to_string(d_.size() - pos_) + ")");
       }
+      img.pixels.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
         const auto b0 = static_cast<unsigned char>(d_[pos_ + i * bpp]);
         img.pixels[i] =
@@ -153,6 +156,8 @@ class PgmParser {
         }
       }
     } else {
+      // ASCII: every pixel but the last takes at least two bytes (a digit and a separator).
+      img.pixels.reserve(std::min(n, (d_.size() - pos_) / 2 + 1));
       for (std::size_t i = 0; i < n; ++i) {
         SkipSpaceAndComments();
         if (pos_ >= d_.size()) {
@@ -162,7 +167,7 @@ class PgmParser {
         const std::size_t start = pos_;
         const long long v = ReadInt("pixel");
         if (v > img.maxval) At(start, "pixel value " + std::to_string(v) + " > maxval");
-        img.pixels[i] = static_cast<int>(v);
+        img.pixels.push_back(static_cast<int>(v));
       }
     }
     return img;
