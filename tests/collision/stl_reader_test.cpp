@@ -164,6 +164,10 @@ TEST(StlReader, BrokenFiles) {
   StlMesh m;
   EXPECT_FALSE(ReadStl(TempPath("does_not_exist.stl"), &m, &err));
   EXPECT_NE(err.find("cannot open"), std::string::npos);
+  // A directory: an error, not the stream's exception.
+  std::filesystem::create_directories(TempPath("a_directory.stl"));
+  EXPECT_FALSE(ReadStl(TempPath("a_directory.stl"), &m, &err));
+  EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
 }
 
 }  // namespace

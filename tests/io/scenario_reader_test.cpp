@@ -315,6 +315,16 @@ TEST(ScenarioReader, MissingFileNamesIt) {
   EXPECT_EQ(error, "/nonexistent/scenario.json: cannot open the scenario file");
 }
 
+TEST(ScenarioReader, ADirectoryIsAnErrorNotAnException) {
+  // A directory opens as a stream and threw from the first read (found with `optiwb check`).
+  const std::string dir = testing::TempDir() + "owb_dir_as_scenario.json";
+  std::filesystem::create_directories(dir);
+  Problem p;
+  std::string error;
+  EXPECT_FALSE(ReadScenarioFile(dir, &p, &error));
+  EXPECT_EQ(error, dir + ": cannot open the scenario file");
+}
+
 // Random byte edits of a valid scenario: every outcome is a clean success or a message.
 TEST(ScenarioReader, RandomCorruptionNeverCrashes) {
   std::ifstream in(kFull);

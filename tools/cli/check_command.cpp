@@ -62,7 +62,10 @@ int RunCheck(const CheckCliOptions& opt) {
   Problem problem;
   std::string error;
   if (!ReadScenarioFile(opt.scenario, &problem, &error)) {
-    std::fprintf(stderr, "optiwb check: %s: %s\n", opt.scenario.c_str(), error.c_str());
+    // The reader names the file itself when the error is about the file.
+    std::fprintf(
+        stderr, "optiwb check: %s\n",
+        error.rfind(opt.scenario, 0) == 0 ? error.c_str() : (opt.scenario + ": " + error).c_str());
     return 2;
   }
   PlanResult result;

@@ -3,6 +3,8 @@
 // ASCII: solid / facet normal / outer loop / vertex ×3 / endloop / endfacet / endsolid.
 #include "io/stl_reader.hpp"
 
+#include "io/json_input.hpp"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -177,10 +179,8 @@ bool ReadAscii(const std::string& path, const std::string& text, StlMesh* out, s
 bool ReadStl(const std::string& path, StlMesh* out, std::string* error) {
   out->vertices.clear();
   out->triangles.clear();
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return Fail(error, path + ": cannot open the file");
-  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad()) return Fail(error, path + ": read error");
+  std::string bytes;
+  if (!io::ReadTextFile(path, &bytes)) return Fail(error, path + ": cannot open the file");
   if (bytes.empty()) return Fail(error, path + ": empty file");
   // Binary files may start with "solid" too; a size that matches the binary layout decides.
   bool ascii = bytes.compare(0, 5, "solid") == 0;
