@@ -58,7 +58,11 @@ nlohmann::json RandomScenario(std::uint64_t seed) {
   const int n_obstacles = static_cast<int>(rng.Uniform(0.0, 4.0));
   for (int k = 0; k < n_obstacles; ++k) {
     const Eigen::Vector3d c(rng.Uniform(-0.6, 1.6), rng.Uniform(-0.9, 0.9), rng.Uniform(0.0, 1.2));
-    nlohmann::json o = {{"id", "o" + std::to_string(k)}, {"p", {c.x(), c.y(), c.z()}}};
+    // Appended, not "o" + std::to_string(k): GCC 12 at -O3 warns -Wrestrict about that
+    // (a false positive), which breaks the release preset under -Werror.
+    std::string id = "o";
+    id += std::to_string(k);
+    nlohmann::json o = {{"id", id}, {"p", {c.x(), c.y(), c.z()}}};
     if (rng.Coin()) {
       o["shape"] = "sphere";
       o["radius"] = rng.Uniform(0.05, 0.25);
