@@ -9,6 +9,12 @@
 // the file is opened, which names the YAML's folder: reading a directory threw std::ios_failure
 // out of the reader (a crash in the fuzzer, an internal error through the C API) instead of the
 // reader's InputError. The same held for any directory named as an image, a mesh or a scenario.
+//
+// fuzz_capi_json: a waypoint at x = 999669000 m (inside the reader's 1e9 magnitude limit) on a
+// 0.1 m lattice: EnumerateCandidates converted a cell index of 1e10 to int32 before clamping it
+// to the region (undefined behaviour, reported by UBSan; only the fuzz preset's clang build
+// detects it, where the input is replayed as a seed). The decided outcome is tested here: no
+// candidate for that waypoint, and the plan is infeasible at waypoint 1 with the reason.
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -16,10 +22,12 @@
 #include <fstream>
 #include <string>
 
+#include "ddp/lattice.hpp"
 #include "io/json_input.hpp"
 #include "io/occupancy_map.hpp"
 #include "io/scenario_reader.hpp"
 #include "io/stl_reader.hpp"
+#include "planner/planner.hpp"
 
 namespace owb {
 namespace {
@@ -103,6 +111,34 @@ TEST(FuzzRegressions, DirectoriesAreRefusedByEveryReader) {
   error.clear();
   EXPECT_FALSE(ReadScenarioFile(dir.string(), &p, &error));
   EXPECT_FALSE(error.empty());
+}
+
+TEST(FuzzRegressions, WaypointFarOutsideTheRegionHasNoCandidateAndIsInfeasible) {
+  std::ifstream in(kRegressions / "fuzz_capi_json/waypoint_1e9_m_fine_lattice.json",
+                   std::ios::binary);
+  const std::string json((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Problem p;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioString(json, "", &p, &error)) << error;
+  ASSERT_EQ(p.task.waypoints[1].p.x(), 999669000.0);
+  const Lattice lattice = MakeLattice(p);
+  std::vector<LatticePose> poses;
+  EnumerateCandidates(p, lattice, 1, &poses);
+  EXPECT_TRUE(poses.empty());
+  EnumerateCandidates(p, lattice, 0, &poses);
+  for (const LatticePose& pose : poses) {
+    EXPECT_GE(pose.k, lattice.k_min);
+    EXPECT_LE(pose.k, lattice.k_max);
+    EXPECT_GE(pose.l, lattice.l_min);
+    EXPECT_LE(pose.l, lattice.l_max);
+  }
+  PlanControls controls;
+  controls.threads = 1;
+  const PlanResult r = Plan(p, controls);
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_FALSE(r.has_ddp);
+  EXPECT_LE(r.diagnostics.first_dead_waypoint, 1) << r.message;
+  EXPECT_GE(r.diagnostics.first_dead_waypoint, 0) << r.message;
 }
 
 }  // namespace

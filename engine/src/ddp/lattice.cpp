@@ -20,6 +20,14 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // goal poses are not).
 constexpr double kZeroMotion = 1e-12;
 
+// An integral-valued double as a lattice index in [lo, hi] (NaN gives lo), converted only once
+// it is in range.
+std::int32_t ClampedIndex(double v, std::int32_t lo, std::int32_t hi) {
+  if (!(v >= static_cast<double>(lo))) return lo;
+  if (v > static_cast<double>(hi)) return hi;
+  return static_cast<std::int32_t>(v);
+}
+
 }  // namespace
 
 double Lattice::Heading(std::int32_t m) const { return kern::WrapAngle(m * heading_step); }
@@ -186,14 +194,13 @@ void EnumerateCandidates(const Problem& problem, const Lattice& lattice, int way
     Disc& d = discs[static_cast<std::size_t>(m)];
     d.cx = p_WW.x() - (c * c_B.x() - s * c_B.y());
     d.cy = p_WW.y() - (s * c_B.x() + c * c_B.y());
-    d.k0 =
-        std::max(lattice.k_min, static_cast<std::int32_t>(std::ceil((d.cx - r_out) / lattice.dx)));
-    d.k1 =
-        std::min(lattice.k_max, static_cast<std::int32_t>(std::floor((d.cx + r_out) / lattice.dx)));
-    d.l0 =
-        std::max(lattice.l_min, static_cast<std::int32_t>(std::ceil((d.cy - r_out) / lattice.dx)));
-    d.l1 =
-        std::min(lattice.l_max, static_cast<std::int32_t>(std::floor((d.cy + r_out) / lattice.dx)));
+    // Clamped before the conversion: a waypoint far outside the region (|p| up to 1e9 m) gives
+    // cell indices beyond int32 (undefined behaviour, found by fuzzing). k0 ≤ k_max + 1 and
+    // k1 ≥ k_min - 1 keep an empty range empty.
+    d.k0 = ClampedIndex(std::ceil((d.cx - r_out) / lattice.dx), lattice.k_min, lattice.k_max + 1);
+    d.k1 = ClampedIndex(std::floor((d.cx + r_out) / lattice.dx), lattice.k_min - 1, lattice.k_max);
+    d.l0 = ClampedIndex(std::ceil((d.cy - r_out) / lattice.dx), lattice.l_min, lattice.l_max + 1);
+    d.l1 = ClampedIndex(std::floor((d.cy + r_out) / lattice.dx), lattice.l_min - 1, lattice.l_max);
     if (d.k0 > d.k1 || d.l0 > d.l1) continue;
     bk0 = std::min(bk0, d.k0);
     bk1 = std::max(bk1, d.k1);
