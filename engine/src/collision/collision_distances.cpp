@@ -1,6 +1,5 @@
 // Signed distances with witness points for the smoothing stage (problem.md §6): every pair of
 // CollisionModel::Pairs(), conventions and gradients in collision_model.hpp.
-#include <cmath>
 #include <limits>
 
 #include "collision/collision_model.hpp"
@@ -62,8 +61,10 @@ void CollisionModel::PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB,
             std::numeric_limits<double>::infinity(), data, std::span<PairDistance>(out, 1));
 }
 
-void CollisionModel::ShapeToRay(int body, const Shape& shape, CollisionData* data,
-                                PairDistance* out) const {
+void CollisionModel::ShadowSignedDistance(int body, const Eigen::Isometry3d& X_WB,
+                                          const ArmPoints& p_W, CollisionData* data,
+                                          PairDistance* out) const {
+  const Shape shape = BodyShapeW(body, X_WB, p_W);
   Shape ray;
   ray.type = collision_detail::ShapeType::kCapsule;
   ray.cap = {ray_a_, ray_b_, 0.0};
@@ -78,12 +79,6 @@ void CollisionModel::ShapeToRay(int body, const Shape& shape, CollisionData* dat
   out->normal_W = w.normal;
   out->s_a = bodies_[body].arm ? w.s : 0.0;
   out->s_b = 0.0;
-}
-
-void CollisionModel::ShadowSignedDistance(int body, const Eigen::Isometry3d& X_WB,
-                                          const ArmPoints& p_W, CollisionData* data,
-                                          PairDistance* out) const {
-  ShapeToRay(body, BodyShapeW(body, X_WB, p_W), data, out);
 }
 
 }  // namespace owb

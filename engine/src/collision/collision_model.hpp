@@ -197,8 +197,6 @@ class CollisionModel {
   [[nodiscard]] collision_detail::Shape RoverShapeW(int body, const Eigen::Isometry3d& X_WB) const;
   [[nodiscard]] collision_detail::Shape BodyShapeW(int body, const Eigen::Isometry3d& X_WB,
                                                    const ArmPoints& p_W) const;
-  void ShapeToRay(int body, const collision_detail::Shape& shape, CollisionData* data,
-                  PairDistance* out) const;
 
   std::vector<BodyGeom> bodies_;
   std::vector<int> arm_bodies_;  // body indices of the arm bodies

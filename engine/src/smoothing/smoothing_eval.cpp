@@ -107,8 +107,8 @@ Cost SmoothingNlp::CostParts(const double* x) const {
 
 double SmoothingNlp::Penalty(const double* x) const {
   double sum = 0.0;
-  for (int v = slack_begin_; v < n_vars_; ++v) sum += slack_weight_[v - slack_begin_] * x[v];
-  return sum;
+  for (int v = slack_begin_; v < n_vars_; ++v) sum += x[v];
+  return geometry_.elastic_tcp * sum;
 }
 
 double SmoothingNlp::Objective(const double* x) const { return CostParts(x).total + Penalty(x); }
@@ -121,7 +121,7 @@ void SmoothingNlp::ObjectiveGradient(const double* x, double* grad) const {
                        grad_scratch_.data() + static_cast<std::size_t>(k) * kIntervalVars);
   });
   std::fill(grad, grad + slack_begin_, 0.0);
-  std::copy(slack_weight_.begin(), slack_weight_.end(), grad + slack_begin_);
+  std::fill(grad + slack_begin_, grad + n_vars_, geometry_.elastic_tcp);
   std::array<int, kIntervalVars> vars{};
   for (int k = 0; k < n; ++k) {
     IntervalVariables(k + 1, vars.data());
@@ -153,7 +153,7 @@ void SmoothingNlp::JacobianValues(const double* x, double* values) const {
   int k = slack_jac0_;  // the slack columns, in JacobianStructure's order
   for (const Block& b : blocks_) {
     if (b.slack0 < 0) continue;
-    for (int r = 0; r < b.rows; ++r) values[k++] = -b.slack_sign;
+    for (int r = 0; r < b.rows; ++r) values[k++] = -1.0;
   }
 }
 
@@ -184,7 +184,7 @@ void SmoothingNlp::EvalBlock(const Block& b, const double* x, double* g, double*
       return;  // linear rows are not blocks
   }
   if (b.slack0 >= 0) {
-    for (int r = 0; r < b.rows; ++r) g[r] -= b.slack_sign * x[b.slack0 + r];
+    for (int r = 0; r < b.rows; ++r) g[r] -= x[b.slack0 + r];
   }
 }
 

@@ -53,7 +53,6 @@ SmoothingNlp::SmoothingNlp(const Problem& problem, const DdpResult& seed,
 void SmoothingNlp::AddSlacks() {
   slack_begin_ = n_vars_;
   slack_jac0_ = n_jac_;
-  slack_weight_.clear();
   if (!(geometry_.elastic_tcp > 0.0)) return;
   std::vector<double> g;
   for (Block& b : blocks_) {
@@ -61,7 +60,6 @@ void SmoothingNlp::AddSlacks() {
     g.assign(static_cast<std::size_t>(b.rows), 0.0);
     EvalBlock(b, x0_.data(), g.data(), nullptr, 0);
     b.slack0 = n_vars_;
-    b.slack_sign = 1.0;
     for (int r = 0; r < b.rows; ++r) {
       // Start where the row holds with a little room: g - s ≤ hi - 0.1. (The result is
       // sensitive to the start: with s = max(0, g - hi) + 0.1 analog1_paper's round 0 ended in
@@ -69,7 +67,6 @@ void SmoothingNlp::AddSlacks() {
       x0_.push_back(std::max(0.0, g[r] - g_u_[b.row0 + r] + 0.1));
       x_l_.push_back(0.0);
       x_u_.push_back(kInfinity);
-      slack_weight_.push_back(geometry_.elastic_tcp);
     }
     n_vars_ += b.rows;
     n_jac_ += b.rows;

@@ -144,9 +144,9 @@ class SmoothingNlp {
   SmoothingNlp& operator=(const SmoothingNlp&) = delete;
 
   [[nodiscard]] int VariableCount() const { return n_vars_; }
-  /// Slack variables of elastic rows: [SlackBegin(), VariableCount()).
+  /// Slack variables of the elastic TCP tolerance rows: [SlackBegin(), VariableCount()).
   [[nodiscard]] int SlackBegin() const { return slack_begin_; }
-  /// The objective's elastic penalty: Σ weight × slack (0 without slacks).
+  /// The objective's elastic penalty: elastic_tcp × Σ slacks (0 without slacks).
   [[nodiscard]] double Penalty(const double* x) const;
   [[nodiscard]] int ConstraintCount() const { return n_rows_; }
   [[nodiscard]] int JacobianNonzeros() const { return n_jac_; }
@@ -237,7 +237,6 @@ class SmoothingNlp {
   std::unique_ptr<Executor> executor_;
   std::vector<Eigen::Vector2d> footprint_;
   std::vector<int> shadow_bodies_;                              // robot bodies with a shadow row
-  std::vector<double> slack_weight_;                            // per slack variable
   std::vector<std::unique_ptr<CollisionData>> collision_data_;  // one per evaluation thread
   mutable std::vector<std::vector<double>> softmin_scratch_;    // per slot: (m, sum) per row
   mutable std::vector<double> g_scratch_;     // block values while computing the Jacobian

@@ -57,8 +57,7 @@ struct SmoothingNlp::Block {
   int nvars = 0;
   int jac0 = 0;
   int aux0 = 0;
-  int slack0 = -1;          ///< elastic rows: the first slack variable, else -1
-  double slack_sign = 1.0;  ///< row = g − sign·s: +1 for rows bounded above, −1 below
+  int slack0 = -1;  ///< elastic TCP tolerance rows: the first slack, else -1
   double s = 0.0;
 };
 
