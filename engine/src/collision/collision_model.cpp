@@ -282,7 +282,8 @@ bool CollisionModel::SelfCollisionFree(const ArmPoints& p_B, CollisionData* data
   for (const auto& [a, b] : self_pairs_) {
     const Shape& sa = bodies_[a].arm ? data->arm_[arm_slot_[a]] : bodies_[a].shape_B;
     const Shape& sb = bodies_[b].arm ? data->arm_[arm_slot_[b]] : bodies_[b].shape_B;
-    if (!collision_detail::AabbNear(sa, sb, margin_)) {
+    if (!collision_detail::AabbNear(sa, sb, margin_) ||
+        collision_detail::ProvablyApart(sa, sb, margin_)) {
       ++c.broad_phase_rejections;
       continue;
     }
@@ -316,7 +317,8 @@ bool CollisionModel::ArmEnvironmentFree(const ArmPoints& p_W, CollisionData* dat
     const Shape& ob = obstacles_[data->candidates_[j]];
     for (int k = 0; k < n_arm; ++k) {
       const Shape& s = data->arm_[k];
-      if (!collision_detail::AabbNear(s, ob, margin_)) {
+      if (!collision_detail::AabbNear(s, ob, margin_) ||
+          collision_detail::ProvablyApart(s, ob, margin_)) {
         ++c.broad_phase_rejections;
         continue;
       }

@@ -154,6 +154,15 @@ double AabbDistance(const Shape& a, const Shape& b) {
   return gap.norm();
 }
 
+bool ProvablyApart(const Shape& a, const Shape& b, double margin) {
+  const Shape* pa = &a;
+  const Shape* pb = &b;
+  if (pa->type == ShapeType::kCylinder) std::swap(pa, pb);
+  if (pa->type != ShapeType::kCapsule || pb->type != ShapeType::kCylinder) return false;
+  const kern::Capsule hull{pb->cyl.p0, pb->cyl.p1, pb->cyl.radius};
+  return kern::CapsuleCapsuleDistance(pa->cap, hull) >= margin + kApartSlack;
+}
+
 double ShapeDistance(const Shape& a, const Shape& b, const CollisionModelImpl& impl,
                      std::int64_t* fcl_calls) {
   const Shape* pa = &a;

@@ -40,6 +40,14 @@ inline bool AabbNear(const Shape& a, const Shape& b, double margin) {
 /// Euclidean distance between the two AABBs: a lower bound of the shapes' distance.
 double AabbDistance(const Shape& a, const Shape& b);
 
+/// True when a bound cheaper than the narrow phase proves ShapeDistance(a, b) ≥ margin; false
+/// when it cannot tell. Capsule vs cylinder: the capsule of the cylinder's axis and radius
+/// contains the cylinder, so its distance bounds the cylinder's from below (the exact kernel's
+/// golden-section search returns the minimum or more), with kApartSlack for rounding. The same
+/// verdict as the narrow phase, for a segment distance instead of ~56 point evaluations.
+bool ProvablyApart(const Shape& a, const Shape& b, double margin);
+inline constexpr double kApartSlack = 1e-6;  ///< m
+
 /// Signed distance value for the DP. Exact for primitive pairs; FCL pairs: the GJK distance
 /// when separated, a negative number when in contact (no depth).
 double ShapeDistance(const Shape& a, const Shape& b, const CollisionModelImpl& impl,
