@@ -13,6 +13,7 @@ add_library(owb_engine STATIC
   src/ddp/feasibility.cpp
   src/ddp/relaxation.cpp
   src/ddp/node_checks.cpp
+  src/ddp/pose_verdicts.cpp
   src/ddp/ddp_solver.cpp
   src/planner/linear_sampling.cpp
   src/planner/planner.cpp

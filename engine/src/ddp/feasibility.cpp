@@ -94,6 +94,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
   const bool shadow = spec.last && checks.shadow_active();
   const Eigen::Isometry3d X_BM = robot.X_BM;
 
+  s->verdicts.Begin(s->candidates, exec);
   exec.For(0, static_cast<int>(s->candidates.size()), kPoseGrain, [&](int b, int e, int slot) {
     NodeCheckData& data = s->check_data[static_cast<std::size_t>(slot)];
     for (int p = b; p < e; ++p) {
@@ -120,7 +121,8 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
         }
       }
       if (n_alive == 0) continue;
-      const PoseVerdict pose = checks.CheckPose(s->x[p], s->y[p], s->h[p], spec.last, data);
+      const PoseVerdict pose =
+          s->verdicts.Check(checks, p, s->x[p], s->y[p], s->h[p], spec.last, data);
       if (on.forbidden_areas && pose.forbidden) {
         counts[kForbidden] += n_alive;
         continue;
@@ -160,6 +162,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
       }
     }
   });
+  s->verdicts.End(s->candidates);
 
   // Compaction: poses with a feasible node, nodes in (k, l, m, b) order. Chunks of poses count
   // their nodes in parallel, an exclusive prefix over the chunks gives each its offsets, and the

@@ -12,6 +12,7 @@
 
 #include "ddp/layer.hpp"
 #include "ddp/node_checks.hpp"
+#include "ddp/pose_verdicts.hpp"
 #include "parallel/executor.hpp"
 #include "problem/result.hpp"
 
@@ -30,6 +31,7 @@ struct LayerScratch {
   /// shadow, feasible.
   std::vector<std::array<std::int32_t, 7>> pose_counts;
   std::vector<NodeCheckData> check_data;  ///< one per executor slot
+  PoseVerdicts verdicts;                  ///< pose-level checks carried between layers
 };
 
 struct LayerSpec {

@@ -1,5 +1,8 @@
 #include "ddp/node_checks.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "collision/collision_model.hpp"
 #include "forbidden/forbidden_map.hpp"
 #include "robot/robot_kinematics.hpp"
@@ -56,19 +59,27 @@ NodeCheckData NodeChecks::MakeData() const {
 
 PoseVerdict NodeChecks::CheckPose(double x, double y, double h, bool last_waypoint,
                                   NodeCheckData& data) const {
+  PoseVerdict v = CheckPoseStatic(x, y, h, data);
+  if (!v.forbidden && last_waypoint) v.shadow_hit = PoseShadowHit(x, y, h, data);
+  return v;
+}
+
+PoseVerdict NodeChecks::CheckPoseStatic(double x, double y, double h, NodeCheckData& data) const {
   PoseVerdict v;
   if (impl_->forbidden_on && !impl_->forbidden.empty()) {
     v.forbidden = impl_->forbidden.PoseForbidden(impl_->footprint, impl_->envelope, x, y, h);
     if (v.forbidden) return v;  // its nodes are counted under forbidden_area
   }
-  const Eigen::Isometry3d X_WB = BasePose(x, y, h);
   if (impl_->environment_on) {
-    v.environment_hit = !impl_->collision.RoverEnvironmentFree(X_WB, &data.impl->collision);
-  }
-  if (last_waypoint && shadow_active_) {
-    v.shadow_hit = !impl_->collision.RoverShadowFree(X_WB, &data.impl->collision);
+    v.environment_hit =
+        !impl_->collision.RoverEnvironmentFree(BasePose(x, y, h), &data.impl->collision);
   }
   return v;
+}
+
+bool NodeChecks::PoseShadowHit(double x, double y, double h, NodeCheckData& data) const {
+  return shadow_active_ &&
+         !impl_->collision.RoverShadowFree(BasePose(x, y, h), &data.impl->collision);
 }
 
 bool NodeChecks::SelfCollides(const std::array<Eigen::Vector3d, 6>& p_B,
@@ -83,6 +94,21 @@ bool NodeChecks::ArmEnvironmentCollides(const std::array<Eigen::Vector3d, 6>& p_
 
 bool NodeChecks::ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W, NodeCheckData& data) const {
   return !impl_->collision.ArmShadowFree(p_W, &data.impl->collision);
+}
+
+bool NodeChecks::PathsMayBeForbidden(double x, double y, double path_length) const {
+  if (impl_->forbidden.empty()) return false;
+  // Every point of a path (segment or arc) is within its length of its end; a rectangle
+  // footprint adds the envelope's reach and the sweep's inflation. Generous on purpose: this
+  // only decides whether the exact test runs.
+  double reach = 1.5 * path_length + 1e-3;
+  if (impl_->footprint == Footprint::kRectangle) {
+    const Envelope& e = impl_->envelope;
+    const double ex = std::max(std::abs(e.x_min), std::abs(e.x_max));
+    const double ey = std::max(std::abs(e.y_min), std::abs(e.y_max));
+    reach += std::hypot(ex, ey) + 4.0 * kSweepInflation;
+  }
+  return impl_->forbidden.DiscMayMeet(x, y, reach);
 }
 
 bool NodeChecks::PathForbidden(double x0, double y0, double h0, double x1, double y1,

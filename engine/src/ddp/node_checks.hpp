@@ -45,8 +45,16 @@ class NodeChecks {
   /// True when the shadow constraint applies (switch on, a target and a sun above the horizon).
   [[nodiscard]] bool shadow_active() const { return shadow_active_; }
 
+  /// The pose-level checks: CheckPoseStatic, then (unless forbidden) the shadow at the last
+  /// waypoint.
   [[nodiscard]] PoseVerdict CheckPose(double x, double y, double h, bool last_waypoint,
                                       NodeCheckData& data) const;
+  /// The waypoint-independent part: forbidden area, then (unless forbidden) rover bodies vs
+  /// the environment; shadow_hit stays false.
+  [[nodiscard]] PoseVerdict CheckPoseStatic(double x, double y, double h,
+                                            NodeCheckData& data) const;
+  /// Rover bodies meet the shadow ray (false when the shadow is not active).
+  [[nodiscard]] bool PoseShadowHit(double x, double y, double h, NodeCheckData& data) const;
   /// Self collision of the checked pairs; arm skeleton points (ArmPoint order) in B.
   [[nodiscard]] bool SelfCollides(const std::array<Eigen::Vector3d, 6>& p_B,
                                   NodeCheckData& data) const;
@@ -56,6 +64,9 @@ class NodeChecks {
   /// Arm bodies vs the shadow ray; points in W.
   [[nodiscard]] bool ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W,
                                 NodeCheckData& data) const;
+  /// False when no base path of length ≤ `path_length` that ends at (x, y) can meet a
+  /// forbidden area (PathForbidden is then false for each; the footprint is accounted for).
+  [[nodiscard]] bool PathsMayBeForbidden(double x, double y, double path_length) const;
   /// The base path between two poses crosses a forbidden area (problem.md §4 item 9).
   [[nodiscard]] bool PathForbidden(double x0, double y0, double h0, double x1, double y1,
                                    double h1) const;

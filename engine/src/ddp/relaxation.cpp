@@ -8,6 +8,7 @@
 // nothing either.
 #include "ddp/relaxation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "kernels/arm_kinematics.hpp"
@@ -172,6 +173,13 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
   scratch->pose_transitions.assign(static_cast<std::size_t>(n_tp), 0);
   bool src_off_lattice = false;
   for (const LatticePose& p : src.poses.lattice) src_off_lattice = src_off_lattice || p.m < 0;
+  // Per target heading, the longest base path of its stencil: target poses farther than that
+  // from every forbidden area skip the path test of all their moves.
+  std::vector<double> longest(stencil.into.size(), 0.0);
+  for (std::size_t m = 0; m < stencil.into.size(); ++m) {
+    for (const StencilEntry& en : stencil.into[m])
+      longest[m] = std::max(longest[m], en.path_length);
+  }
 
   exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int /*slot*/) {
     if (stop.StopRequested()) return;
@@ -183,10 +191,13 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
       if (stencil.dense || src_off_lattice || t.m < 0) {
         evaluated = RelaxAllPoses(rules, src, checks, *dst, tp, &best);
       } else {
+        const bool check_path =
+            rules.forbidden_path &&
+            checks.PathsMayBeForbidden(dst->poses.x[tp], dst->poses.y[tp], longest[t.m]);
         for (const StencilEntry& en : stencil.into[t.m]) {
           const std::int32_t sp = src_grid.Find(t.k - en.dk, t.l - en.dl, en.m_src);
           if (sp < 0) continue;
-          if (!PairAllowed(rules, checks, src, sp, *dst, tp, en.kind)) continue;
+          if (check_path && !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind)) continue;
           const PairBase pb{en.snv, en.speed, en.rate, en.kind};
           evaluated += RelaxPosePair(rules, src, sp, *dst, tp, pb, &best);
         }

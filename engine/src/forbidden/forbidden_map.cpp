@@ -224,6 +224,22 @@ bool ForbiddenMap::PathForbidden(const BasePath& path, Footprint footprint,
   return SegmentForbidden(V2(path.from.x, path.from.y), V2(path.to.x, path.to.y));
 }
 
+bool ForbiddenMap::DiscMayMeet(double x, double y, double radius) const {
+  const double r = radius + kTol;
+  for (const Polygon& p : polygons_) {
+    if (x + r >= p.lo.x() && x - r <= p.hi.x() && y + r >= p.lo.y() && y - r <= p.hi.y()) {
+      return true;
+    }
+  }
+  for (const Grid& g : grids_) {
+    if (x + r >= g.ox && x - r <= g.ox + g.w * g.res && y + r >= g.oy &&
+        y - r <= g.oy + g.h * g.res) {
+      return true;
+    }
+  }
+  return false;
+}
+
 double ForbiddenMap::SignedDistance(double x, double y, V2* gradient) const {
   const V2 p(x, y);
   double best = std::numeric_limits<double>::infinity();

@@ -63,6 +63,11 @@ class ForbiddenMap {
   [[nodiscard]] bool PathForbidden(const BasePath& path, Footprint footprint,
                                    const Envelope& envelope) const;
 
+  /// False when no forbidden area comes within `radius` of (x, y) (bounding boxes of the
+  /// polygons and grids, grown by kBoundaryTolerance): a conservative quick reject of every
+  /// query confined to that disc.
+  [[nodiscard]] bool DiscMayMeet(double x, double y, double radius) const;
+
   /// Signed distance of the point (x, y) to the forbidden set: > 0 outside (distance to the
   /// nearest area), ≤ 0 inside (minus the distance to the nearest free point). *gradient (may be
   /// null) = ∂d/∂(x, y), a unit vector (zero where undefined). Grid cells count as closed squares.
