@@ -16,18 +16,6 @@
 namespace owb::reliability {
 namespace {
 
-const Eigen::Quaterniond kDown(0.0, 0.0, 1.0, 0.0);  // the tiny scenarios' TCP orientation
-
-nlohmann::json LineScenario(const std::vector<double>& times, double x0 = 0.0, double y0 = 0.0,
-                            double step = 0.1) {
-  nlohmann::json j = TinyScenario(x0, y0);
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    j["task"]["waypoints"].push_back(WaypointJson(
-        times[i], Eigen::Vector3d(x0 + 1.0 + step * static_cast<double>(i), y0, 0.8), kDown, 0.0));
-  }
-  return j;
-}
-
 std::string ReadError(const nlohmann::json& j) {
   Problem p;
   std::string error;

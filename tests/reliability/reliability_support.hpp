@@ -40,6 +40,19 @@ inline nlohmann::json TinyScenario(double x0 = 0.0, double y0 = 0.0) {
             {"smoothing", {{"enabled", false}}}}}};
 }
 
+inline const Eigen::Quaterniond kDown{0.0, 0.0, 1.0, 0.0};  // the tiny scenarios' TCP orientation
+
+/// TinyScenario with a TCP line along x at `times` (z 0.8 m, pointing down), `step` m apart.
+inline nlohmann::json LineScenario(const std::vector<double>& times, double x0 = 0.0,
+                                   double y0 = 0.0, double step = 0.1) {
+  nlohmann::json j = TinyScenario(x0, y0);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    j["task"]["waypoints"].push_back(WaypointJson(
+        times[i], Eigen::Vector3d(x0 + 1.0 + step * static_cast<double>(i), y0, 0.8), kDown, 0.0));
+  }
+  return j;
+}
+
 /// Controls with `threads` worker threads and no time limit (a loaded machine must not turn a
 /// test into a time-limit case).
 inline PlanControls Threads(int threads) {

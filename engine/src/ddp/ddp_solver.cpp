@@ -72,7 +72,12 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   std::vector<Layer> layers(static_cast<std::size_t>(n_wp));
   PoseGrid src_grid;
 
+  // Where a stop was seen (for the message): the waypoint and the phase.
+  int stop_waypoint = 0;
+  const char* stop_phase = "ik";
   for (int i = 0; i < n_wp; ++i) {
+    stop_waypoint = i;
+    stop_phase = "ik";
     if (stop.StopRequested()) break;
     LayerSpec spec;
     spec.waypoint = i;
@@ -83,17 +88,21 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     const auto t0 = Clock::now();
     const double c0 = CpuNow();
     SetCandidates(problem, lattice, spec, &scratch);
-    SolveLayerIk(problem, spec, exec, &scratch);
+    SolveLayerIk(problem, spec, exec, &scratch, &stop);
     const auto t1 = Clock::now();
     const double c1 = CpuNow();
+    out.stats.time_s.ik += Seconds(t0, t1);
+    out.cpu_s.ik += c1 - c0;
+    if (stop.StopRequested()) break;
+    stop_phase = "feasibility";
     LayerDiagnostics diag;
-    CheckLayerNodes(problem, checks, spec, exec, &scratch, &layers[i], &diag);
+    CheckLayerNodes(problem, checks, spec, exec, &scratch, &layers[i], &diag, &stop);
     const auto t2 = Clock::now();
     const double c2 = CpuNow();
-    out.stats.time_s.ik += Seconds(t0, t1);
     out.stats.time_s.feasibility += Seconds(t1, t2);
-    out.cpu_s.ik += c1 - c0;
     out.cpu_s.feasibility += c2 - c1;
+    if (stop.StopRequested()) break;
+    stop_phase = "relaxation";
     Layer& layer = layers[i];
     out.stats.nodes += layer.size();
 
@@ -103,8 +112,9 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
       const IntervalRules rules = MakeIntervalRules(problem, i);
       auto it = stencils.find(rules.dt);
       if (it == stencils.end()) {
-        it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt)).first;
+        it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt, &stop)).first;
       }
+      if (stop.StopRequested()) break;  // the stencil may be incomplete
       src_grid.Build(layers[i - 1].poses, lattice.n_headings);
       const RelaxStats rs = Relax(rules, it->second, layers[i - 1], src_grid, checks, exec, stop,
                                   &relax_scratch, &layer);
@@ -122,6 +132,7 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
       break;
     }
     if (controls.progress && !controls.progress(static_cast<double>(i + 1) / n_wp)) {
+      stop_phase = "progress callback";
       stop.Cancel();
       break;
     }
@@ -136,10 +147,10 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   if (stop.reason() != StopReason::kNone) {
     out.status =
         stop.reason() == StopReason::kCancelled ? PlanStatus::kCancelled : PlanStatus::kTimeLimit;
-    out.message = stop.reason() == StopReason::kCancelled
-                      ? "cancelled during the DDP"
-                      : "time limit reached during the DDP at waypoint " +
-                            std::to_string(out.diagnostics.layers.size());
+    out.message =
+        std::string(stop.reason() == StopReason::kCancelled ? "cancelled during the DDP"
+                                                            : "time limit reached during the DDP") +
+        " at waypoint " + std::to_string(stop_waypoint) + " (" + stop_phase + ")";
     finish();
     return out;
   }

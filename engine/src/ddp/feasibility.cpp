@@ -61,7 +61,7 @@ void SetCandidates(const Problem& problem, const Lattice& lattice, const LayerSp
 }
 
 void SolveLayerIk(const Problem& problem, const LayerSpec& spec, const Executor& exec,
-                  LayerScratch* s) {
+                  LayerScratch* s, const StopToken* stop) {
   const RobotModel& robot = problem.robot;
   const kern::SrsArm arm = robot.Arm();
   const Waypoint& wp = problem.task.waypoints[spec.waypoint];
@@ -80,12 +80,14 @@ void SolveLayerIk(const Problem& problem, const LayerSpec& spec, const Executor&
   const double* h = s->h.data();
   exec.For(0, static_cast<int>(s->candidates.size()), 4 * kPoseGrain,
            [&](int b, int e, int /*slot*/) {
+             if (stop != nullptr && stop->StopRequested()) return;
              kern::SolveIkBatch(arm, task, x, y, h, b, e, view, /*filter_limits=*/false);
            });
 }
 
 void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const LayerSpec& spec,
-                     const Executor& exec, LayerScratch* s, Layer* layer, LayerDiagnostics* diag) {
+                     const Executor& exec, LayerScratch* s, Layer* layer, LayerDiagnostics* diag,
+                     const StopToken* stop) {
   const RobotModel& robot = problem.robot;
   const kern::SrsArm arm = robot.Arm();
   const ConstraintSwitches& on = problem.planner.constraints;
@@ -96,6 +98,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
 
   s->verdicts.Begin(s->candidates, exec);
   exec.For(0, static_cast<int>(s->candidates.size()), kPoseGrain, [&](int b, int e, int slot) {
+    if (stop != nullptr && stop->StopRequested()) return;
     NodeCheckData& data = s->check_data[static_cast<std::size_t>(slot)];
     for (int p = b; p < e; ++p) {
       auto& counts = s->pose_counts[static_cast<std::size_t>(p)];
@@ -163,6 +166,16 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
     }
   });
   s->verdicts.End(s->candidates);
+
+  if (stop != nullptr && stop->StopRequested()) {
+    // The counts are incomplete: no layer, and the caller reports the stop.
+    *diag = LayerDiagnostics{};
+    diag->waypoint = spec.waypoint;
+    layer->waypoint = spec.waypoint;
+    layer->Resize(0);
+    layer->poses = LayerPoses{};
+    return;
+  }
 
   // Compaction: poses with a feasible node, nodes in (k, l, m, b) order. Chunks of poses count
   // their nodes in parallel, an exclusive prefix over the chunks gives each its offsets, and the

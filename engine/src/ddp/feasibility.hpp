@@ -14,6 +14,7 @@
 #include "ddp/node_checks.hpp"
 #include "ddp/pose_verdicts.hpp"
 #include "parallel/executor.hpp"
+#include "parallel/stop_token.hpp"
 #include "problem/result.hpp"
 
 namespace owb {
@@ -45,13 +46,16 @@ struct LayerSpec {
 void SetCandidates(const Problem& problem, const Lattice& lattice, const LayerSpec& spec,
                    LayerScratch* scratch);
 
-/// Phase "ik": the IK table of every candidate pose (all branches, unfiltered).
+/// Phase "ik": the IK table of every candidate pose (all branches, unfiltered). With `stop`,
+/// each chunk of poses first polls it and is skipped once a stop was requested (the table is
+/// then incomplete: the caller must check `stop` before using it).
 void SolveLayerIk(const Problem& problem, const LayerSpec& spec, const Executor& exec,
-                  LayerScratch* scratch);
+                  LayerScratch* scratch, const StopToken* stop = nullptr);
 
-/// Phase "feasibility": node constraints, counts and compaction into `layer`.
+/// Phase "feasibility": node constraints, counts and compaction into `layer`. With `stop`, as
+/// for SolveLayerIk: chunks poll it, and after a stop `layer` is left empty.
 void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const LayerSpec& spec,
                      const Executor& exec, LayerScratch* scratch, Layer* layer,
-                     LayerDiagnostics* diag);
+                     LayerDiagnostics* diag, const StopToken* stop = nullptr);
 
 }  // namespace owb

@@ -108,7 +108,30 @@ std::size_t Stencil::MaxEntries() const {
   return n;
 }
 
-Stencil BuildStencil(const Lattice& lattice, const BaseRules& rules, double dt) {
+std::int32_t StencilRadius(const Lattice& lattice, const BaseRules& rules, double dt) {
+  const double span =
+      static_cast<double>(std::max<std::int64_t>({0, std::int64_t{lattice.k_max} - lattice.k_min,
+                                                  std::int64_t{lattice.l_max} - lattice.l_min}));
+  // The chord is never longer than the path: |d| ≤ v_max·dt bounds the displacement.
+  const double reach = rules.v_max * dt * (1.0 + 1e-9) + 1e-12;
+  const double r = std::floor(reach / lattice.dx + 1e-9);
+  if (!(r > 0.0)) return 0;  // NaN too
+  return static_cast<std::int32_t>(std::min(r, span));
+}
+
+std::int64_t StencilEntriesBound(const Lattice& lattice, const BaseRules& rules, double dt) {
+  if (!rules.base_limits) return 0;
+  const double side = 2.0 * StencilRadius(lattice, rules, dt) + 1.0;
+  const double nh = lattice.n_headings;
+  const double bound = rules.rolling && rules.model == BaseMotion::kTurnInPlace
+                           ? nh * (nh + side * side)
+                           : nh * nh * side * side;
+  constexpr double kCap = static_cast<double>(std::numeric_limits<std::int64_t>::max() / 2);
+  return static_cast<std::int64_t>(std::min(bound, kCap));
+}
+
+Stencil BuildStencil(const Lattice& lattice, const BaseRules& rules, double dt,
+                     const StopToken* stop) {
   Stencil st;
   st.dt = dt;
   st.into.resize(lattice.n_headings);
@@ -116,13 +139,12 @@ Stencil BuildStencil(const Lattice& lattice, const BaseRules& rules, double dt) 
     st.dense = true;
     return st;
   }
-  // The chord is never longer than the path: |d| ≤ v_max·dt bounds the displacement.
-  const double reach = rules.v_max * dt * (1.0 + 1e-9) + 1e-12;
-  const auto r = static_cast<std::int32_t>(std::floor(reach / lattice.dx + 1e-9));
+  const std::int32_t r = StencilRadius(lattice, rules, dt);
   for (std::int32_t m_dst = 0; m_dst < lattice.n_headings; ++m_dst) {
     auto& entries = st.into[m_dst];
     const double h1 = lattice.Heading(m_dst);
     for (std::int32_t dk = -r; dk <= r; ++dk) {
+      if (stop != nullptr && stop->StopRequested()) return st;
       for (std::int32_t dl = -r; dl <= r; ++dl) {
         for (std::int32_t m_src = 0; m_src < lattice.n_headings; ++m_src) {
           const double h0 = lattice.Heading(m_src);

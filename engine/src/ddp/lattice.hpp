@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "parallel/stop_token.hpp"
 #include "problem/problem.hpp"
 #include "problem/result.hpp"
 
@@ -87,7 +88,20 @@ struct Stencil {
   bool dense = false;  ///< no bound on the displacement (base_limits off): every pose pair
   [[nodiscard]] std::size_t MaxEntries() const;
 };
-Stencil BuildStencil(const Lattice& lattice, const BaseRules& rules, double dt);
+/// With `stop`, polled once per (target heading, dk) row: after a stop the stencil is incomplete
+/// and the caller must not use it.
+Stencil BuildStencil(const Lattice& lattice, const BaseRules& rules, double dt,
+                     const StopToken* stop = nullptr);
+
+/// The largest |dk| (and |dl|) of a stencil move over dt: floor(v_max·dt/Δx), clamped in double
+/// to the region's index span (no move between two cells of the region is longer; a huge v_max
+/// or dt, or a tiny Δx, would overflow int32). 0 for an empty region.
+std::int32_t StencilRadius(const Lattice& lattice, const BaseRules& rules, double dt);
+
+/// An upper bound of the entries of BuildStencil(lattice, rules, dt), without building it (the
+/// memory estimate): N_h·(N_h + (2r+1)²) for rolling turn_in_place moves (a translation keeps
+/// the heading), N_h²·(2r+1)² otherwise; 0 when dense. Saturates at INT64_MAX / 2.
+std::int64_t StencilEntriesBound(const Lattice& lattice, const BaseRules& rules, double dt);
 
 /// Candidate poses of one waypoint: lattice poses in the region from which the wrist centre of
 /// the waypoint is in the arm's reach annulus (a necessary condition for IK), in (k, l, m) order.

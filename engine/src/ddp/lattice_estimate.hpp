@@ -14,8 +14,17 @@ struct LatticeEstimate {
   std::int64_t candidate_poses = 0;    ///< Σ over waypoints of poses in the reach annulus × N_h
   std::int64_t max_layer_poses = 0;    ///< the largest layer's candidate poses
   std::int64_t nodes_upper_bound = 0;  ///< candidate_poses × 8 branches
-  std::int64_t peak_bytes = 0;         ///< estimated peak memory of the DDP, bytes
+  /// Σ over the distinct interval lengths of StencilEntriesBound (the stencils are kept).
+  std::int64_t stencil_entries = 0;
+  /// False when the candidate count is a bound from the reach disc instead of an enumeration
+  /// (a layer above kMaxEnumeratedPoses: enumerating it would itself take that memory and time).
+  bool enumerated = true;
+  std::int64_t peak_bytes = 0;  ///< estimated peak memory of the DDP, bytes
 };
+
+/// Layers larger than this (candidate poses per waypoint, from the reach disc) are not
+/// enumerated by EstimateLattice (the scenario reader refuses them with their own message).
+inline constexpr double kMaxEnumeratedPoses = 2e8;
 
 LatticeEstimate EstimateLattice(const Problem& problem);
 
