@@ -38,55 +38,109 @@ struct TargetBest {
   }
 };
 
-// All node pairs between source pose sp and target pose tp. Returns the pairs evaluated.
-std::int64_t RelaxPosePair(const IntervalRules& r, const Layer& src, int sp, const Layer& dst,
-                           int tp, const PairBase& base, TargetBest* best) {
+/// The joint values of one target pose's nodes, gathered once per target pose (contiguous per
+/// node) and the interval's limits in the form the pair test compares against.
+struct TargetBlock {
+  int t0 = 0;
+  int count = 0;
+  std::array<std::array<double, kern::kArmDof>, kern::kMaxIkBranches> q;
+  void Load(const Layer& dst, int tp) {
+    t0 = dst.poses.first[tp];
+    count = dst.poses.first[tp + 1] - t0;
+    for (int n = 0; n < count; ++n) {
+      for (int j = 0; j < kern::kArmDof; ++j) q[n][j] = dst.q[j][t0 + n];
+    }
+  }
+};
+
+/// Per-interval constants of the pair test (the same expressions as kern::MeetsLimit).
+struct PairLimits {
+  std::array<double, kern::kArmDof> v_lim{};
+  std::array<double, kern::kArmDof> a_lim{};
+  double inv_dt = 1.0;
+  double w_snv = 0.0;
+  double base_a_lim = 0.0;
+  double base_alpha_lim = 0.0;
+  explicit PairLimits(const IntervalRules& r)
+      : v_lim(r.v_lim), inv_dt(1.0 / r.dt), w_snv(1.0 - r.sigma) {
+    for (int j = 0; j < kern::kArmDof; ++j) a_lim[j] = r.a_max[j] * r.dt_bar * (1.0 + 1e-9) + 1e-12;
+    base_a_lim = r.base_a_max * r.dt_bar * (1.0 + 1e-9) + 1e-12;
+    base_alpha_lim = r.base_alpha_max * r.dt_bar * (1.0 + 1e-9) + 1e-12;
+  }
+};
+
+// All node pairs between source pose sp and the target pose in `tb`. Returns the pairs
+// evaluated. The switches are template parameters: the loop over the 7 joints has no test
+// that does not apply.
+template <bool kVelocity, bool kAcceleration, bool kBaseAcceleration>
+std::int64_t RelaxPosePair(const PairLimits& lim, const Layer& src, int sp, const TargetBlock& tb,
+                           const PairBase& base, TargetBest* best) {
   const int s0 = src.poses.first[sp];
   const int s1 = src.poses.first[sp + 1];
-  const int t0 = dst.poses.first[tp];
-  const int t1 = dst.poses.first[tp + 1];
-  const double inv_dt = 1.0 / r.dt;
-  const double w_snv = 1.0 - r.sigma;
   std::int64_t evaluated = 0;
   for (int s = s0; s < s1; ++s) {
     const double from = src.best[s];
     if (from == kUnreachable) continue;
-    if (r.base_acceleration) {
-      if (!kern::MeetsLimit(std::abs(base.speed - src.base_speed[s]), r.base_a_max * r.dt_bar) ||
-          !kern::MeetsLimit(std::abs(base.rate - src.base_rate[s]), r.base_alpha_max * r.dt_bar)) {
-        evaluated += t1 - t0;
+    evaluated += tb.count;
+    if constexpr (kBaseAcceleration) {
+      if (!(std::abs(base.speed - src.base_speed[s]) <= lim.base_a_lim) ||
+          !(std::abs(base.rate - src.base_rate[s]) <= lim.base_alpha_lim)) {
         continue;
       }
     }
-    for (int n = t0; n < t1; ++n) {
-      ++evaluated;
+    std::array<double, kern::kArmDof> qs;
+    std::array<double, kern::kArmDof> qds{};
+    for (int j = 0; j < kern::kArmDof; ++j) {
+      qs[j] = src.q[j][s];
+      if constexpr (kAcceleration) qds[j] = src.qd[j][s];
+    }
+    for (int n = 0; n < tb.count; ++n) {
       double sq = 0.0;
       bool ok = true;
       for (int j = 0; j < kern::kArmDof; ++j) {
-        const double d = dst.q[j][n] - src.q[j][s];
-        if (r.velocity && !(std::abs(d) <= r.v_lim[j])) {
-          ok = false;
-          break;
+        const double d = tb.q[n][j] - qs[j];
+        if constexpr (kVelocity) {
+          if (!(std::abs(d) <= lim.v_lim[j])) {
+            ok = false;
+            break;
+          }
         }
-        if (r.acceleration &&
-            !kern::MeetsLimit(std::abs(d * inv_dt - src.qd[j][s]), r.a_max[j] * r.dt_bar)) {
-          ok = false;
-          break;
+        if constexpr (kAcceleration) {
+          if (!(std::abs(d * lim.inv_dt - qds[j]) <= lim.a_lim[j])) {
+            ok = false;
+            break;
+          }
         }
         sq += d * d;
       }
       if (!ok) continue;
-      const double c = from + w_snv * (sq * inv_dt + base.snv);
-      const int slot = n - t0;
-      if (c < best->cost[slot] || (c == best->cost[slot] && s < best->src[slot])) {
-        best->cost[slot] = c;
-        best->src[slot] = s;
-        best->speed[slot] = base.speed;
-        best->rate[slot] = base.rate;
+      const double c = from + lim.w_snv * (sq * lim.inv_dt + base.snv);
+      if (c < best->cost[n] || (c == best->cost[n] && s < best->src[n])) {
+        best->cost[n] = c;
+        best->src[n] = s;
+        best->speed[n] = base.speed;
+        best->rate[n] = base.rate;
       }
     }
   }
   return evaluated;
+}
+
+using PairKernel = std::int64_t (*)(const PairLimits&, const Layer&, int, const TargetBlock&,
+                                    const PairBase&, TargetBest*);
+
+template <bool kV, bool kA>
+PairKernel PickKernel(bool base_acceleration) {
+  return base_acceleration ? &RelaxPosePair<kV, kA, true> : &RelaxPosePair<kV, kA, false>;
+}
+
+PairKernel PickKernel(const IntervalRules& r) {
+  if (r.velocity) {
+    return r.acceleration ? PickKernel<true, true>(r.base_acceleration)
+                          : PickKernel<true, false>(r.base_acceleration);
+  }
+  return r.acceleration ? PickKernel<false, true>(r.base_acceleration)
+                        : PickKernel<false, false>(r.base_acceleration);
 }
 
 void StoreBest(const IntervalRules& r, const Layer& src, int tp, const TargetBest& best,
@@ -121,6 +175,10 @@ bool PairAllowed(const IntervalRules& r, const NodeChecks& checks, const Layer& 
 // dense stencil, reference).
 std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeChecks& checks,
                            const Layer& dst, int tp, TargetBest* best) {
+  const PairLimits lim(r);
+  const PairKernel kernel = PickKernel(r);
+  TargetBlock tb;
+  tb.Load(dst, tp);
   std::int64_t evaluated = 0;
   const LatticePose& t = dst.poses.lattice[tp];
   for (int sp = 0; sp < src.poses.size(); ++sp) {
@@ -136,7 +194,7 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
     if (!mv.admissible) continue;
     if (!PairAllowed(r, checks, src, sp, dst, tp, mv.kind)) continue;
     const PairBase pb{mv.snv, mv.path_length / r.dt, mv.dh / r.dt, mv.kind};
-    evaluated += RelaxPosePair(r, src, sp, dst, tp, pb, best);
+    evaluated += kernel(lim, src, sp, tb, pb, best);
   }
   return evaluated;
 }
@@ -181,9 +239,13 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
       longest[m] = std::max(longest[m], en.path_length);
   }
 
+  const PairLimits lim(rules);
+  const PairKernel kernel = PickKernel(rules);
+
   exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int /*slot*/) {
     if (stop.StopRequested()) return;
     TargetBest best;
+    TargetBlock tb;
     for (int tp = b; tp < e; ++tp) {
       best.Reset();
       std::int64_t evaluated = 0;
@@ -191,6 +253,7 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
       if (stencil.dense || src_off_lattice || t.m < 0) {
         evaluated = RelaxAllPoses(rules, src, checks, *dst, tp, &best);
       } else {
+        tb.Load(*dst, tp);
         const bool check_path =
             rules.forbidden_path &&
             checks.PathsMayBeForbidden(dst->poses.x[tp], dst->poses.y[tp], longest[t.m]);
@@ -199,7 +262,7 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
           if (sp < 0) continue;
           if (check_path && !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind)) continue;
           const PairBase pb{en.snv, en.speed, en.rate, en.kind};
-          evaluated += RelaxPosePair(rules, src, sp, *dst, tp, pb, &best);
+          evaluated += kernel(lim, src, sp, tb, pb, &best);
         }
       }
       StoreBest(rules, src, tp, best, dst);
