@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "ddp/ddp_solver.hpp"
@@ -89,11 +90,27 @@ const Seeded& Fixture() {
                  f.problem.task.waypoints.size(), f.ok ? "optimal" : out.message.c_str());
     if (f.ok && std::getenv("OWB_IPOPT_PRINT") != nullptr) {
       // Diagnosis: the seed's worst bound violation per row kind.
-      const owb::SmoothingNlp nlp(f.problem, f.seed);
+      owb::SmoothingGeometry elastic;
+      elastic.elastic_tcp = 10.0;
+      const owb::SmoothingNlp nlp(f.problem, f.seed, elastic);
       const int m = nlp.ConstraintCount();
       std::vector<double> g(m), gl(m), gu(m), xl(nlp.VariableCount()), xu(nlp.VariableCount());
       nlp.Bounds(xl.data(), xu.data(), gl.data(), gu.data());
-      nlp.Constraints(nlp.StartPoint().data(), g.data());
+      // Ipopt starts from the seed moved inside the variable bounds: evaluate there.
+      std::vector<double> x0 = nlp.StartPoint();
+      double worst_bound = 0.0;
+      int worst_var = -1;
+      for (std::size_t v = 0; v < x0.size(); ++v) {
+        const double beyond = std::max(xl[v] - x0[v], x0[v] - xu[v]);
+        if (beyond > worst_bound) {
+          worst_bound = beyond;
+          worst_var = static_cast<int>(v);
+        }
+        x0[v] = std::clamp(x0[v], xl[v], xu[v]);
+      }
+      std::fprintf(stderr, "  seed outside the variable bounds by %.3g (variable %d of %d)\n",
+                   worst_bound, worst_var, nlp.VariableCount());
+      nlp.Constraints(x0.data(), g.data());
       std::array<double, owb::kRowKindCount> worst{};
       std::array<int, owb::kRowKindCount> rows{};
       for (int r = 0; r < m; ++r) {
@@ -129,6 +146,30 @@ void BM_Smoothing(benchmark::State& state) {
   problem.planner.constraints.shadow = state.range(2) != 0;
   owb::SmoothingOutcome out;
   for (auto _ : state) out = owb::SmoothTrajectory(problem, f.seed, c);
+  if (std::getenv("OWB_IPOPT_PRINT") != nullptr) {
+    std::map<std::string, std::pair<int, const owb::Violation*>> worst;
+    for (const owb::Violation& v : out.violations) {
+      auto& w = worst[v.constraint];
+      ++w.first;
+      if (w.second == nullptr ||
+          std::abs(v.value - v.limit) > std::abs(w.second->value - w.second->limit)) {
+        w.second = &v;
+      }
+    }
+    for (const auto& [name, w] : worst) {
+      const owb::Violation& v = *w.second;
+      std::fprintf(stderr, "  violation %s x%d, worst t=%.3f %s: %.6g vs %.6g\n", name.c_str(),
+                   w.first, v.t, v.detail.c_str(), v.value, v.limit);
+    }
+  }
+  if (std::getenv("OWB_IPOPT_PRINT") != nullptr && !out.smoothed.trajectory.q.empty()) {
+    const owb::Q* qs[2] = {&f.seed.trajectory.q.back(), &out.smoothed.trajectory.q.back()};
+    for (const owb::Q* q : qs) {
+      std::fprintf(stderr, "  last q:");
+      for (double v : *q) std::fprintf(stderr, " %.4f", v);
+      std::fprintf(stderr, "\n");
+    }
+  }
   const owb::SmoothingStats& s = out.stats;
   state.SetLabel(out.smoothed.solver.status +
                  (out.success ? " ok" : " FAILED: " + out.smoothed.solver.message));
