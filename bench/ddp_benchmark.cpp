@@ -66,6 +66,10 @@ void BM_Ddp(benchmark::State& state, double xy, double heading) {
           ? out.cpu_s.relaxation * 1e9 / static_cast<double>(out.stats.transitions)
           : 0.0;
   state.counters["ddp_cpu_s"] = out.cpu_s.total;
+  // The serial part of the DDP (wall time outside the parallel loops) and its share: at 1
+  // thread, 1/(f + (1-f)/2) bounds the 2-thread speed-up whatever the load.
+  state.counters["serial_s"] = t.total - out.parallel_wall_s;
+  state.counters["serial_frac"] = t.total > 0.0 ? (t.total - out.parallel_wall_s) / t.total : 0.0;
   state.counters["narrow_calls"] = static_cast<double>(out.stats.narrow_phase_calls);
   state.counters["peak_MiB"] = static_cast<double>(peak) / (1024.0 * 1024.0);
   state.counters["cost"] = out.dp_cost;

@@ -142,6 +142,7 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
 
   const auto finish = [&] {
     out.stats.time_s.total = Seconds(t_start, Clock::now());
+    out.parallel_wall_s = exec.parallel_seconds();
     out.cpu_s.total = CpuNow() - c_start;
   };
   if (stop.reason() != StopReason::kNone) {

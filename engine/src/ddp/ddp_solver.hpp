@@ -33,6 +33,9 @@ struct DdpOutcome {
   struct CpuTimes {
     double ik = 0.0, feasibility = 0.0, relaxation = 0.0, total = 0.0;
   } cpu_s;
+  /// Wall time inside the executor's parallel loops, s; stats.time_s.total minus this is the
+  /// serial part (at 1 thread its share f bounds the 2-thread speed-up by 1/(f + (1-f)/2)).
+  double parallel_wall_s = 0.0;
 };
 
 DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpControls& controls);

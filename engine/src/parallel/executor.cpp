@@ -6,6 +6,7 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
+#include <chrono>
 
 namespace owb {
 
@@ -23,11 +24,22 @@ Executor::Executor(int threads) {
 
 Executor::~Executor() = default;
 
+double Executor::parallel_seconds() const {
+  return static_cast<double>(parallel_ns_.load(std::memory_order_relaxed)) * 1e-9;
+}
+
 void Executor::For(int begin, int end, int grain, const Body& body) const {
   if (end <= begin) return;
   grain = std::max(1, grain);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto account = [&] {
+    const auto ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0);
+    parallel_ns_.fetch_add(ns.count(), std::memory_order_relaxed);
+  };
   if (!arena_) {
     for (int b = begin; b < end; b += grain) body(b, std::min(end, b + grain), 0);
+    account();
     return;
   }
   arena_->arena.execute([&] {
@@ -39,6 +51,7 @@ void Executor::For(int begin, int end, int grain, const Body& body) const {
         },
         oneapi::tbb::simple_partitioner());
   });
+  account();
 }
 
 }  // namespace owb

@@ -4,6 +4,8 @@
 // result does not depend on the thread count or on scheduling.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 
@@ -23,10 +25,14 @@ class Executor {
   /// Calls body on disjoint sub-ranges covering [begin, end), each at most `grain` long.
   void For(int begin, int end, int grain, const Body& body) const;
 
+  /// Wall time spent inside For so far, s: what a run spent outside it is serial (Amdahl).
+  [[nodiscard]] double parallel_seconds() const;
+
  private:
   struct Arena;
   int threads_ = 1;
   std::unique_ptr<Arena> arena_;
+  mutable std::atomic<std::int64_t> parallel_ns_{0};
 };
 
 /// Number of hardware threads.
