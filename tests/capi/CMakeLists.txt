@@ -81,7 +81,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli_plan_test COMMAND Python3::Interpreter
     ${CMAKE_CURRENT_SOURCE_DIR}/cli_plan_test.py $<TARGET_FILE:optiwb> ${OWB_SCENARIOS}
     ${OWB_CAPI_TMP})
-  list(APPEND OWB_CAPI_TESTS capi_symbols capi_example_python cli_plan_test)
+  # The command from a moved install tree (its library, its assets).
+  add_test(NAME cli_install_test COMMAND Python3::Interpreter
+    ${CMAKE_CURRENT_SOURCE_DIR}/cli_install_test.py ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR}
+    ${OWB_SCENARIOS} ${OWB_CAPI_TMP})
+  list(APPEND OWB_CAPI_TESTS capi_symbols capi_example_python cli_plan_test cli_install_test)
 endif()
 if(CMAKE_C_FLAGS MATCHES "-fsanitize=thread")
   set_tests_properties(${OWB_CAPI_TESTS} PROPERTIES ENVIRONMENT "${OWB_CAPI_ENV}")

@@ -9,6 +9,7 @@
 #include "check_scenario_command.hpp"
 #include "demo_command.hpp"
 #include "plan_command.hpp"
+#include "version_command.hpp"
 #include "viz_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   owb::cli::AddPlotCommand(app, &exit_code);
   owb::cli::AddReplayCommand(app, &exit_code);
   owb::cli::AddExportCommand(app, &exit_code);
+  owb::cli::AddVersionCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
