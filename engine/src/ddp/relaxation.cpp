@@ -1,11 +1,13 @@
 // problem.md §4 items 6–9 (transition constraints) and §5 (ζ_SNV·Δt = |Δq|²/Δt).
 //
-// The pair test is the plain scalar loop with early exit. Measured alternatives that lost
-// (docs/ddp.md): SSE2 lanes over the ≤ 8 target branches with joint-interval bounds per source
-// pose and node (velocity gap, cost lower bound) cost 19 ns per transition against this loop's
-// 13.5 ns (process CPU, paper lattice): a pose has about 3.5 feasible branches, so most lanes
-// are idle and the bounds are pure overhead; a pose-level velocity-gap reject alone gains
-// nothing either.
+// The pair test is the plain scalar loop with early exit, over a target pose's joint values
+// gathered once per target pose and a source node's once per source node; the acceleration
+// test is skipped for source nodes whose velocity limits imply it (exact, PairLimits).
+// Measured alternatives that lost (docs/ddp.md): SSE2 lanes over the ≤ 8 target branches with
+// joint-interval bounds per source pose and node (velocity gap, cost lower bound) cost 19 ns
+// per transition against this loop's 13.5 ns (process CPU, paper lattice): a pose has about
+// 3.5 feasible branches, so most lanes are idle and the bounds are pure overhead; a pose-level
+// velocity-gap reject alone gains nothing either.
 #include "ddp/relaxation.hpp"
 
 #include <algorithm>
@@ -61,20 +63,67 @@ struct PairLimits {
   double w_snv = 0.0;
   double base_a_lim = 0.0;
   double base_alpha_lim = 0.0;
+  /// v_lim_j / Δt and a_lim_j shrunk by 1e-9 relative: when |q̇_j| + v_lim_j/Δt ≤ that for every
+  /// j, a pair within the velocity limits meets the acceleration limits too, so their test is
+  /// skipped for that source node. Exact in floating point: |d| ≤ v_lim gives
+  /// |fl(d/Δt)| ≤ fl(v_lim/Δt) and |fl(d/Δt - q̇)| ≤ fl(|q̇| + fl(v_lim/Δt)) by monotone
+  /// rounding (the 1e-9 is spare).
+  std::array<double, kern::kArmDof> v_rate{};
+  std::array<double, kern::kArmDof> a_safe{};
   explicit PairLimits(const IntervalRules& r)
       : v_lim(r.v_lim), inv_dt(1.0 / r.dt), w_snv(1.0 - r.sigma) {
-    for (int j = 0; j < kern::kArmDof; ++j) a_lim[j] = r.a_max[j] * r.dt_bar * (1.0 + 1e-9) + 1e-12;
+    for (int j = 0; j < kern::kArmDof; ++j) {
+      a_lim[j] = r.a_max[j] * r.dt_bar * (1.0 + 1e-9) + 1e-12;
+      v_rate[j] = v_lim[j] * inv_dt;
+      a_safe[j] = a_lim[j] * (1.0 - 1e-9);
+    }
     base_a_lim = r.base_a_max * r.dt_bar * (1.0 + 1e-9) + 1e-12;
     base_alpha_lim = r.base_alpha_max * r.dt_bar * (1.0 + 1e-9) + 1e-12;
   }
 };
 
+// One source node (joint values qs, velocities qds) against every node of the target pose.
+template <bool kVelocity, bool kAcceleration>
+void RelaxSourceNode(const PairLimits& lim, int s, double from,
+                     const std::array<double, kern::kArmDof>& qs,
+                     const std::array<double, kern::kArmDof>& qds, const TargetBlock& tb,
+                     const PairBase& base, TargetBest* best) {
+  for (int n = 0; n < tb.count; ++n) {
+    double sq = 0.0;
+    bool ok = true;
+    for (int j = 0; j < kern::kArmDof; ++j) {
+      const double d = tb.q[n][j] - qs[j];
+      if constexpr (kVelocity) {
+        if (!(std::abs(d) <= lim.v_lim[j])) {
+          ok = false;
+          break;
+        }
+      }
+      if constexpr (kAcceleration) {
+        if (!(std::abs(d * lim.inv_dt - qds[j]) <= lim.a_lim[j])) {
+          ok = false;
+          break;
+        }
+      }
+      sq += d * d;
+    }
+    if (!ok) continue;
+    const double c = from + lim.w_snv * (sq * lim.inv_dt + base.snv);
+    if (c < best->cost[n] || (c == best->cost[n] && s < best->src[n])) {
+      best->cost[n] = c;
+      best->src[n] = s;
+      best->speed[n] = base.speed;
+      best->rate[n] = base.rate;
+    }
+  }
+}
+
 // All node pairs between source pose sp and the target pose in `tb`. Returns the pairs
 // evaluated. The switches are template parameters: the loop over the 7 joints has no test
 // that does not apply.
 template <bool kVelocity, bool kAcceleration, bool kBaseAcceleration>
-std::int64_t RelaxPosePair(const PairLimits& lim, const Layer& src, int sp, const TargetBlock& tb,
-                           const PairBase& base, TargetBest* best) {
+std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, const Layer& src,
+                           int sp, const TargetBlock& tb, const PairBase& base, TargetBest* best) {
   const int s0 = src.poses.first[sp];
   const int s1 = src.poses.first[sp + 1];
   std::int64_t evaluated = 0;
@@ -90,44 +139,37 @@ std::int64_t RelaxPosePair(const PairLimits& lim, const Layer& src, int sp, cons
     }
     std::array<double, kern::kArmDof> qs;
     std::array<double, kern::kArmDof> qds{};
-    for (int j = 0; j < kern::kArmDof; ++j) {
-      qs[j] = src.q[j][s];
-      if constexpr (kAcceleration) qds[j] = src.qd[j][s];
+    for (int j = 0; j < kern::kArmDof; ++j) qs[j] = src.q[j][s];
+    if (kVelocity && kAcceleration && implied != nullptr && implied[s] != 0) {
+      RelaxSourceNode<kVelocity, false>(lim, s, from, qs, qds, tb, base, best);
+      continue;
     }
-    for (int n = 0; n < tb.count; ++n) {
-      double sq = 0.0;
-      bool ok = true;
-      for (int j = 0; j < kern::kArmDof; ++j) {
-        const double d = tb.q[n][j] - qs[j];
-        if constexpr (kVelocity) {
-          if (!(std::abs(d) <= lim.v_lim[j])) {
-            ok = false;
-            break;
-          }
-        }
-        if constexpr (kAcceleration) {
-          if (!(std::abs(d * lim.inv_dt - qds[j]) <= lim.a_lim[j])) {
-            ok = false;
-            break;
-          }
-        }
-        sq += d * d;
-      }
-      if (!ok) continue;
-      const double c = from + lim.w_snv * (sq * lim.inv_dt + base.snv);
-      if (c < best->cost[n] || (c == best->cost[n] && s < best->src[n])) {
-        best->cost[n] = c;
-        best->src[n] = s;
-        best->speed[n] = base.speed;
-        best->rate[n] = base.rate;
-      }
+    if constexpr (kAcceleration) {
+      for (int j = 0; j < kern::kArmDof; ++j) qds[j] = src.qd[j][s];
     }
+    RelaxSourceNode<kVelocity, kAcceleration>(lim, s, from, qs, qds, tb, base, best);
   }
   return evaluated;
 }
 
-using PairKernel = std::int64_t (*)(const PairLimits&, const Layer&, int, const TargetBlock&,
-                                    const PairBase&, TargetBest*);
+using PairKernel = std::int64_t (*)(const PairLimits&, const std::uint8_t*, const Layer&, int,
+                                    const TargetBlock&, const PairBase&, TargetBest*);
+
+// Per source node: 1 when the velocity limits imply the acceleration limits (PairLimits).
+void MarkImplied(const PairLimits& lim, const IntervalRules& r, const Layer& src,
+                 const Executor& exec, std::vector<std::uint8_t>* implied) {
+  implied->resize(static_cast<std::size_t>(src.size()));
+  if (!(r.velocity && r.acceleration)) return;
+  exec.For(0, src.size(), 4096, [&](int b, int e, int /*slot*/) {
+    for (int s = b; s < e; ++s) {
+      bool yes = true;
+      for (int j = 0; j < kern::kArmDof; ++j) {
+        yes = yes && std::abs(src.qd[j][s]) + lim.v_rate[j] <= lim.a_safe[j];
+      }
+      (*implied)[static_cast<std::size_t>(s)] = yes ? 1 : 0;
+    }
+  });
+}
 
 template <bool kV, bool kA>
 PairKernel PickKernel(bool base_acceleration) {
@@ -194,7 +236,7 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
     if (!mv.admissible) continue;
     if (!PairAllowed(r, checks, src, sp, dst, tp, mv.kind)) continue;
     const PairBase pb{mv.snv, mv.path_length / r.dt, mv.dh / r.dt, mv.kind};
-    evaluated += kernel(lim, src, sp, tb, pb, best);
+    evaluated += kernel(lim, nullptr, src, sp, tb, pb, best);
   }
   return evaluated;
 }
@@ -241,6 +283,7 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
 
   const PairLimits lim(rules);
   const PairKernel kernel = PickKernel(rules);
+  MarkImplied(lim, rules, src, exec, &scratch->implied);
 
   exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int /*slot*/) {
     if (stop.StopRequested()) return;
@@ -262,7 +305,7 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
           if (sp < 0) continue;
           if (check_path && !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind)) continue;
           const PairBase pb{en.snv, en.speed, en.rate, en.kind};
-          evaluated += kernel(lim, src, sp, tb, pb, &best);
+          evaluated += kernel(lim, scratch->implied.data(), src, sp, tb, pb, &best);
         }
       }
       StoreBest(rules, src, tp, best, dst);

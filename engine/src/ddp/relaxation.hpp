@@ -44,6 +44,9 @@ struct RelaxStats {
 /// Per-target-pose scratch (transition counts), sized by the caller before the loops.
 struct RelaxScratch {
   std::vector<std::int64_t> pose_transitions;
+  /// Per source node: the velocity limits imply the acceleration limits (their test skipped;
+  /// RelaxReference always runs it, and the tests compare the two bit for bit).
+  std::vector<std::uint8_t> implied;
 };
 
 /// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
