@@ -1,7 +1,8 @@
-// The fast relaxation (stencil, grid, interval bounds, lane kernel; 1 and 2 threads) equals its
-// serial reference RelaxReference (every pose pair through EvaluateMove, the plain scalar pair
-// test) bit for bit: best cost, predecessor, arm velocity, base speed and rate of every node,
-// and the transition count, on every interval of the layers built from a scenario.
+// The fast relaxation (stencil, grid, path tests hoisted per target pose, the acceleration test
+// skipped where the velocity limits imply it; 1 and 2 threads) equals its serial reference
+// RelaxReference (every pose pair through EvaluateMove, the full scalar pair test) bit for bit:
+// best cost, predecessor, arm velocity, base speed and rate of every node, and the transition
+// count, on every interval of the layers built from a scenario.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,6 +95,15 @@ int ExpectRelaxEqualsReference(const Problem& p, int max_waypoints = 1000) {
 
 TEST(RelaxMatchesReference, Analog1CoarseWithAcceleration) {
   EXPECT_GT(ExpectRelaxEqualsReference(Analog1Coarse(), 14), 0);
+}
+
+// Acceleration limits of 2 rad/s², below a5–a7's velocity limits (2.27–2.36 rad/s over the
+// 1 s steps): the velocity limits never imply them, so the pair test always runs the full
+// acceleration test (with the analog1 limits above it always takes the shortcut).
+TEST(RelaxMatchesReference, Analog1CoarseWithTightAcceleration) {
+  Problem p = Analog1Coarse();
+  for (auto& joint : p.robot.joints) joint.a_max = 2.0;
+  EXPECT_GT(ExpectRelaxEqualsReference(p, 14), 0);
 }
 
 TEST(RelaxMatchesReference, Analog1CoarseWithoutAcceleration) {

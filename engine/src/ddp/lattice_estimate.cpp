@@ -49,14 +49,16 @@ LatticeEstimate EstimateLattice(const Problem& problem) {
   for (const double dt : dts) {
     e.stencil_entries = std::min(kCap, e.stencil_entries + StencilEntriesBound(lat, rules, dt));
   }
-  // Two full layers (the one being relaxed and its source) plus the IK slots of the layer
-  // being built, plus the backtracking record of every node, plus the stencils.
+  // Two full layers (the one being relaxed and its source) plus the IK slots and candidate
+  // poses of the layer being built, plus the backtracking record of every node, plus the
+  // stencils.
   const std::int64_t layer_nodes = e.max_layer_poses * kern::kMaxIkBranches;
   const std::int64_t stencil_bytes =
       e.stencil_entries > kCap / static_cast<std::int64_t>(sizeof(StencilEntry))
           ? kCap
           : e.stencil_entries * static_cast<std::int64_t>(sizeof(StencilEntry));
   e.peak_bytes = std::min(kCap, 2 * layer_nodes * kLayerBytesPerNode + layer_nodes * kIkSlotBytes +
+                                    e.max_layer_poses * kCandidatePoseBytes +
                                     e.nodes_upper_bound * kTraceBytesPerNode) +
                  stencil_bytes;
   return e;

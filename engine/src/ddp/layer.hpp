@@ -15,11 +15,15 @@
 
 namespace owb {
 
-/// Bytes per node of a live layer (memory estimate; keep in step with Layer's arrays).
+/// Bytes per node of a live layer (memory estimate; keep in step with Layer's arrays), with the
+/// relaxation's flag per source node (RelaxScratch::implied).
 inline constexpr std::int64_t kLayerBytesPerNode =
-    2 * kern::kArmDof * 8 /*q, qd*/ + 4 * 8 /*cost, best, base speed, rate*/ + 4 + 4 + 1;
-/// Bytes per IK slot of the layer being built (7 joints + branch).
-inline constexpr std::int64_t kIkSlotBytes = kern::kArmDof * 8 + 1;
+    2 * kern::kArmDof * 8 /*q, qd*/ + 4 * 8 /*cost, best, base speed, rate*/ + 4 + 4 + 1 + 1;
+/// Bytes per IK slot of the layer being built (7 joints, branch, feasible flag).
+inline constexpr std::int64_t kIkSlotBytes = kern::kArmDof * 8 + 1 + 1;
+/// Bytes per candidate pose of the layer being built (LayerScratch: pose, x/y/h, IK count,
+/// cost, 7 counts; PoseVerdicts: this layer's and the previous layer's pose and verdict).
+inline constexpr std::int64_t kCandidatePoseBytes = 12 + 3 * 8 + 1 + 8 + 7 * 4 + 12 + 1 + 1;
 /// Bytes per node of the backtracking trace.
 inline constexpr std::int64_t kTraceBytesPerNode = 4 + 4 + 1;
 

@@ -57,13 +57,6 @@ NodeCheckData NodeChecks::MakeData() const {
   return d;
 }
 
-PoseVerdict NodeChecks::CheckPose(double x, double y, double h, bool last_waypoint,
-                                  NodeCheckData& data) const {
-  PoseVerdict v = CheckPoseStatic(x, y, h, data);
-  if (!v.forbidden && last_waypoint) v.shadow_hit = PoseShadowHit(x, y, h, data);
-  return v;
-}
-
 PoseVerdict NodeChecks::CheckPoseStatic(double x, double y, double h, NodeCheckData& data) const {
   PoseVerdict v;
   if (impl_->forbidden_on && !impl_->forbidden.empty()) {

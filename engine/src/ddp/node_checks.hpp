@@ -45,12 +45,9 @@ class NodeChecks {
   /// True when the shadow constraint applies (switch on, a target and a sun above the horizon).
   [[nodiscard]] bool shadow_active() const { return shadow_active_; }
 
-  /// The pose-level checks: CheckPoseStatic, then (unless forbidden) the shadow at the last
-  /// waypoint.
-  [[nodiscard]] PoseVerdict CheckPose(double x, double y, double h, bool last_waypoint,
-                                      NodeCheckData& data) const;
-  /// The waypoint-independent part: forbidden area, then (unless forbidden) rover bodies vs
-  /// the environment; shadow_hit stays false.
+  /// The pose-level checks that do not depend on the waypoint (PoseVerdicts carries them
+  /// between layers): forbidden area, then (unless forbidden) rover bodies vs the environment;
+  /// shadow_hit stays false.
   [[nodiscard]] PoseVerdict CheckPoseStatic(double x, double y, double h,
                                             NodeCheckData& data) const;
   /// Rover bodies meet the shadow ray (false when the shadow is not active).
