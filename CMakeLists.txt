@@ -13,6 +13,7 @@ endif()
 
 option(OWB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OWB_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(OWB_BROWSER_TESTS "Build the replay page's headless-browser test (label browser)" ON)
 option(OWB_WERROR "Treat warnings as errors" OFF)
 option(OWB_NATIVE "Tune for this machine (-march=native)" OFF)
 option(OWB_CCACHE "Compile through ccache when it is installed" ON)

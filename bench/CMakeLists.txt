@@ -14,3 +14,6 @@ owb_add_benchmark(smoothing_benchmark smoothing_benchmark.cpp)
 target_compile_definitions(smoothing_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 owb_add_benchmark(collision_benchmark collision_benchmark.cpp)
+
+owb_add_benchmark(cancel_benchmark cancel_benchmark.cpp)
+target_compile_definitions(cancel_benchmark PRIVATE OWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

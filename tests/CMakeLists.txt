@@ -1,6 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under the sanitizers the engine runs 3-20 times slower: the few wall-clock bounds and time
+# limits of the tests (a stage must stop at its limit instead of running its whole budget; a
+# fixture plan with a guard limit) are multiplied by OWB_TEST_TIME_SCALE there. It is 1 in every
+# other build, where the tests check exactly what they always did.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*thread")
+  set(OWB_TEST_TIME_SCALE 20)
+elseif(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[a-z,]*address")
+  set(OWB_TEST_TIME_SCALE 5)
+else()
+  set(OWB_TEST_TIME_SCALE 1)
+endif()
+
 # owb_add_test(<name> LABELS <labels...> SOURCES <files...>)
 function(owb_add_test name)
   cmake_parse_arguments(T "" "" "LABELS;SOURCES" ${ARGN})
@@ -33,6 +45,7 @@ owb_add_test(smoothing_test LABELS unit SOURCES
   smoothing/smoothing_derivatives_test.cpp
   smoothing/smoothing_test.cpp
 )
+target_compile_definitions(smoothing_test PRIVATE OWB_TEST_TIME_SCALE=${OWB_TEST_TIME_SCALE})
 
 owb_add_test(collision_test LABELS unit SOURCES
   collision/distance_test.cpp
@@ -60,6 +73,8 @@ target_link_libraries(binding_test PRIVATE nlohmann_json::nlohmann_json)
 
 owb_add_test(smoothing_scenario_test LABELS scenario SOURCES smoothing/smoothing_scenario_test.cpp)
 target_link_libraries(smoothing_scenario_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(smoothing_scenario_test PRIVATE
+  OWB_TEST_TIME_SCALE=${OWB_TEST_TIME_SCALE})
 
 owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)
 target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:optiwb>")

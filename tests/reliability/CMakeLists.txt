@@ -11,3 +11,5 @@ target_link_libraries(reliability_property_test PRIVATE nlohmann_json::nlohmann_
 # measured by bench/cancel_benchmark.cpp).
 owb_add_test(reliability_cancel_test LABELS scenario SOURCES cancellation_test.cpp)
 target_link_libraries(reliability_cancel_test PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(reliability_cancel_test PRIVATE
+  OWB_TEST_TIME_SCALE=${OWB_TEST_TIME_SCALE})

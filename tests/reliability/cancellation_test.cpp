@@ -7,6 +7,8 @@
 //
 // The points are fractions of the duration of an uncut plan measured first on the same build
 // and machine, so they land in the DDP's phases and in the smoothing also under the sanitizers.
+// Last, a smoothing stage cancelled while it waits for another stage's Ipopt solve (one solve at
+// a time per process) returns before that solve ends.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -14,7 +16,9 @@
 #include <functional>
 #include <thread>
 
+#include "../smoothing/smoothing_fixture.hpp"
 #include "reliability_support.hpp"
+#include "smoothing/smoothing.hpp"
 
 namespace owb::reliability {
 namespace {
@@ -117,10 +121,10 @@ void Sweep(int threads, const std::string& why,
   EXPECT_GT(where.ddp + where.smoothing, 0) << "no run was cut";
 }
 
-class CutPlan : public testing::TestWithParam<int> {};
-
-TEST_P(CutPlan, CancelFlagAtFractionsOfThePlan) {
-  Sweep(GetParam(), "cancelled", [](const Problem& p, PlanControls c, double at_s) {
+// The sweeps use 2 threads (the TBB path; the serial twin polls at the same points) and the
+// plans that are cut at once both.
+TEST(CutPlanSweep, CancelFlagAtFractionsOfThePlan) {
+  Sweep(2, "cancelled", [](const Problem& p, PlanControls c, double at_s) {
     std::atomic<bool> cancel{false};
     c.cancel = &cancel;
     std::thread canceller([&] {
@@ -133,12 +137,14 @@ TEST_P(CutPlan, CancelFlagAtFractionsOfThePlan) {
   });
 }
 
-TEST_P(CutPlan, TimeLimitAtFractionsOfThePlan) {
-  Sweep(GetParam(), "time limit", [](const Problem& p, PlanControls c, double at_s) {
+TEST(CutPlanSweep, TimeLimitAtFractionsOfThePlan) {
+  Sweep(2, "time limit", [](const Problem& p, PlanControls c, double at_s) {
     c.time_limit_s = at_s;
     return Plan(p, c);
   });
 }
+
+class CutPlan : public testing::TestWithParam<int> {};
 
 TEST_P(CutPlan, AlreadyCancelledOrExpiredPlansNothing) {
   const Problem p = Analog1Coarse();
@@ -158,6 +164,49 @@ INSTANTIATE_TEST_SUITE_P(Threads, CutPlan, testing::Values(1, 2),
                          [](const testing::TestParamInfo<int>& i) {
                            return std::to_string(i.param);
                          });
+
+TEST(CutSmoothing, CancelWhileWaitingForAnotherStagesIpoptSolve) {
+  // Ipopt solves one at a time in a process (MUMPS's global state, smoothing_ipopt.cpp): a stage
+  // waiting for another stage's solve must still see its cancel flag. A holds the solver (its
+  // progress callback, called from inside Ipopt's iterations, waits until B has returned); B is
+  // cancelled after it started. When the wait did not poll the flag, B returned only after A's
+  // solve, i.e. only once A's wait below had given up.
+  const Problem p = test::LineProblem(6);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(6), &seed));
+  std::atomic<bool> a_in_ipopt{false};
+  std::atomic<bool> b_returned{false};
+  bool a_saw_b = false;
+  std::thread a([&] {
+    SmoothingControls c = test::TestControls();
+    c.progress = [&](double) {
+      a_in_ipopt = true;
+      const auto give_up = Clock::now() + std::chrono::seconds(120);
+      while (!b_returned && Clock::now() < give_up) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+      a_saw_b = b_returned;
+      return false;  // A is cancelled once B is done
+    };
+    SmoothTrajectory(p, seed, c);
+  });
+  while (!a_in_ipopt) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  std::atomic<bool> cancel_b{false};
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // B is waiting by then
+    cancel_b = true;
+  });
+  SmoothingControls cb = test::TestControls();
+  cb.cancel = &cancel_b;
+  const SmoothingOutcome b = SmoothTrajectory(p, seed, cb);
+  b_returned = true;
+  canceller.join();
+  a.join();
+  EXPECT_TRUE(b.cancelled);
+  EXPECT_FALSE(b.success);
+  EXPECT_EQ(b.smoothed.solver.status, "User_Requested_Stop");
+  EXPECT_TRUE(a_saw_b) << "B returned only after A's solve had ended";
+}
 
 }  // namespace
 }  // namespace owb::reliability

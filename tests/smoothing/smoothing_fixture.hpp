@@ -8,8 +8,17 @@
 #include "problem/problem.hpp"
 #include "problem/result.hpp"
 #include "robot/robot_kinematics.hpp"
+#include "smoothing/smoothing.hpp"
 
 namespace owb::test {
+
+/// The stage's controls with its default guard limit (60 s) multiplied by OWB_TEST_TIME_SCALE
+/// (tests/CMakeLists.txt: > 1 only under the sanitizers, where a loaded machine can take longer).
+inline SmoothingControls TestControls() {
+  SmoothingControls c;
+  c.time_limit_s *= OWB_TEST_TIME_SCALE;
+  return c;
+}
 
 /// A comfortable arm configuration reaching forward and down in front of the rover.
 inline kern::ArmQ NominalArm() { return {0.0, 0.7, 0.0, -1.3, 0.0, 0.9, 0.0}; }

@@ -13,6 +13,7 @@
 #include "ddp/node_checks.hpp"
 #include "io/scenario_reader.hpp"
 #include "smoothing/smoothing.hpp"
+#include "smoothing_fixture.hpp"
 
 namespace owb {
 namespace {
@@ -34,7 +35,7 @@ TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBot
 
   Problem q = p;
   q.planner.constraints.shadow = false;
-  SmoothingControls sc;
+  SmoothingControls sc = test::TestControls();
   sc.threads = 2;
   const SmoothingOutcome out = SmoothTrajectory(q, ddp.result, sc);
   ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;

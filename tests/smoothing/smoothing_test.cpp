@@ -37,7 +37,7 @@ TEST(Smoothing, StraightLineFromAFeasibleSeed) {
   const Problem p = test::LineProblem(8);
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
-  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  const SmoothingOutcome out = SmoothTrajectory(p, seed, test::TestControls());
   std::printf("N=8: %d iterations, %.4f s total, %.4f s solver, %.4f s in evaluations, %d rows\n",
               out.stats.iterations, out.stats.time_total_s, out.stats.time_solver_s,
               out.stats.time_evaluations_s, out.stats.constraints);
@@ -68,7 +68,7 @@ TEST(Smoothing, PerturbedFeasibleSeedCostsNoMore) {
   for (int i = 1; i < 10; ++i) bases[i].x += 0.03 * std::sin(1.3 * i);
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, bases, &seed));
-  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  const SmoothingOutcome out = SmoothTrajectory(p, seed, test::TestControls());
   ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
   ExpectWaypointsMet(p, out.smoothed.trajectory);
   EXPECT_LE(out.smoothed.cost_continuous.total, LinearContinuousCost(p, seed.trajectory).total);
@@ -82,7 +82,7 @@ TEST(Smoothing, ArcModel) {
   p.planner.allow_reverse = false;
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
-  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  const SmoothingOutcome out = SmoothTrajectory(p, seed, test::TestControls());
   ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
   ExpectWaypointsMet(p, out.smoothed.trajectory);
   EXPECT_LE(out.smoothed.cost_continuous.total, out.seed_cost.total);
@@ -94,7 +94,7 @@ TEST(Smoothing, TimeLimitIsHonoured) {
   const Problem p = test::LineProblem(20);
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(20), &seed));
-  SmoothingControls c;
+  SmoothingControls c = test::TestControls();
   c.time_limit_s = 0.05;
   const auto t0 = std::chrono::steady_clock::now();
   const SmoothingOutcome out = SmoothTrajectory(p, seed, c);
@@ -104,8 +104,9 @@ TEST(Smoothing, TimeLimitIsHonoured) {
   EXPECT_EQ(out.smoothed.solver.status, "User_Requested_Stop");
   // A loose bound: the 100 ms reaction figure belongs in a benchmark, not in a timed test
   // (the suite also runs under the sanitizers and on a loaded machine). This only proves the
-  // stage stopped at the limit instead of running its full iteration budget.
-  EXPECT_LT(wall, c.time_limit_s + 2.0)
+  // stage stopped at the limit instead of running its full iteration budget. The margin scales
+  // under the sanitizers (OWB_TEST_TIME_SCALE, tests/CMakeLists.txt; 1 otherwise).
+  EXPECT_LT(wall, c.time_limit_s + 2.0 * OWB_TEST_TIME_SCALE)
       << "solver " << out.stats.time_solver_s << " s, stage " << out.stats.time_total_s << " s";
 }
 
@@ -114,13 +115,13 @@ TEST(Smoothing, CancelFlagAndProgressCallback) {
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(6), &seed));
   std::atomic<bool> cancel{true};
-  SmoothingControls c;
+  SmoothingControls c = test::TestControls();
   c.cancel = &cancel;
   SmoothingOutcome out = SmoothTrajectory(p, seed, c);
   EXPECT_FALSE(out.success);
   EXPECT_TRUE(out.cancelled);
 
-  SmoothingControls c2;
+  SmoothingControls c2 = test::TestControls();
   int calls = 0;
   c2.progress = [&](double f) {
     EXPECT_GE(f, 0.0);
@@ -137,8 +138,8 @@ TEST(Smoothing, SameResultForOneAndTwoThreads) {
   const Problem p = test::LineProblem(8);
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
-  SmoothingControls c1;
-  SmoothingControls c2;
+  SmoothingControls c1 = test::TestControls();
+  SmoothingControls c2 = test::TestControls();
   c2.threads = 2;
   const SmoothingOutcome a = SmoothTrajectory(p, seed, c1);
   const SmoothingOutcome b = SmoothTrajectory(p, seed, c2);
@@ -170,7 +171,7 @@ TEST(Smoothing, InvalidSeedIsAnOutcomeNotAnException) {
   DdpResult seed;
   ASSERT_TRUE(test::IkSeed(p, test::LineBases(4), &seed));
   seed.trajectory.q.pop_back();
-  const SmoothingOutcome out = SmoothTrajectory(p, seed);
+  const SmoothingOutcome out = SmoothTrajectory(p, seed, test::TestControls());
   EXPECT_FALSE(out.success);
   EXPECT_EQ(out.smoothed.solver.status, "Invalid_Problem_Definition");
 }

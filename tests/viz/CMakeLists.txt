@@ -5,12 +5,14 @@ owb_add_test(viz_test LABELS unit SOURCES viz_test.cpp ${PROJECT_SOURCE_DIR}/tes
 target_include_directories(viz_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(viz_test PRIVATE owb_viz urdfdom::urdfdom_model)
 
-# analog1_paper planned once (fixture), then drawn by `optiwb plot` and `optiwb replay`.
+# analog1_paper planned once (fixture), then drawn by `optiwb plot` and `optiwb replay`. The
+# 30 s guard limit is scaled under the sanitizers (tests/CMakeLists.txt).
 set(OWB_VIZ_RESULT ${CMAKE_CURRENT_BINARY_DIR}/analog1_paper.result.json)
+math(EXPR OWB_VIZ_TIME_LIMIT "30 * ${OWB_TEST_TIME_SCALE}")
 add_test(NAME viz_plan_analog1_paper
   COMMAND ${CMAKE_COMMAND} -DOPTIWB=$<TARGET_FILE:optiwb>
           -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/analog1_paper/scenario.json
-          -DRESULT=${OWB_VIZ_RESULT} -DTIME_LIMIT=30 -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_fixture.cmake)
+          -DRESULT=${OWB_VIZ_RESULT} -DTIME_LIMIT=${OWB_VIZ_TIME_LIMIT} -P ${CMAKE_CURRENT_SOURCE_DIR}/plan_fixture.cmake)
 set_tests_properties(viz_plan_analog1_paper PROPERTIES FIXTURES_SETUP owb_viz_analog1
   LABELS scenario)
 
@@ -31,4 +33,7 @@ owb_viz_cli_test(plot_test scenario)
 target_link_libraries(plot_test PRIVATE urdfdom::urdfdom_model)
 # The replay page in headless Chromium (label browser: `ctest -LE browser` skips it where no
 # browser can be installed; tools/bootstrap/test.sh runs it whenever Chromium is present).
-owb_viz_cli_test(replay_browser_test browser)
+# OWB_BROWSER_TESTS=OFF (the sanitizer presets) leaves the target out: its label is not run there.
+if(OWB_BROWSER_TESTS)
+  owb_viz_cli_test(replay_browser_test browser)
+endif()

@@ -98,9 +98,10 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
 
   s->verdicts.Begin(s->candidates, exec);
   exec.For(0, static_cast<int>(s->candidates.size()), kPoseGrain, [&](int b, int e, int slot) {
-    if (stop != nullptr && stop->StopRequested()) return;
     NodeCheckData& data = s->check_data[static_cast<std::size_t>(slot)];
     for (int p = b; p < e; ++p) {
+      // Every 4 poses, not once per 32-pose chunk: the chunks were the coarsest poll of the DDP.
+      if (stop != nullptr && (p - b) % 4 == 0 && stop->StopRequested()) return;
       auto& counts = s->pose_counts[static_cast<std::size_t>(p)];
       const int n = s->count[p];
       if (n == 0) {

@@ -78,6 +78,18 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
   result.has_ddp = true;
   result.ddp = std::move(ddp.result);
 
+  // The checker's verdict on the DDP trajectory, taken before the smoothing: a smoothing that is
+  // cancelled or cut by the time limit then returns at once with it (the 100 ms reaction of
+  // problem.md §7 would not leave room for a check of the whole trajectory after the cut).
+  CheckVerdict ddp_check;
+  {
+    const auto t_check = Clock::now();
+    CheckOptions co;
+    co.kind = TrajectoryKind::kDdp;
+    ddp_check = CheckTrajectory(problem, result.ddp.trajectory, co);
+    result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
+  }
+
   // Smoothing (problem.md §6). Success needs Ipopt's convergence, the stage's own dense
   // validation and then the independent checker; otherwise the result carries the DDP
   // trajectory, linearly interpolated, with status ddp_only and the reason.
@@ -138,11 +150,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
     if (result.status != PlanStatus::kCancelled) result.status = PlanStatus::kDdpOnly;
     result.message = smoothing ? why_not + ": DDP trajectory, linearly interpolated"
                                : "smoothing disabled: DDP trajectory, linearly interpolated";
-    const auto t_check = Clock::now();
-    CheckOptions co;
-    co.kind = TrajectoryKind::kDdp;
-    result.check = CheckTrajectory(problem, result.ddp.trajectory, co);
-    result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
+    result.check = std::move(ddp_check);
   }
   if (controls.progress) controls.progress(1.0);
   result.stats.time_s.total = std::chrono::duration<double>(Clock::now() - t_start).count();

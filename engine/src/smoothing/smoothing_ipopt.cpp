@@ -217,9 +217,24 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
   try {
     // MUMPS (sequential, through Ipopt 3.11) keeps module-global state: two Ipopt solves at once
     // in one process abort in DMUMPS_LOAD_INIT. One solve at a time, from the application's
-    // creation to its destruction (the guard outlives `app`); waiting counts against the deadline.
-    static std::mutex ipopt_mutex;
-    const std::lock_guard<std::mutex> lock(ipopt_mutex);
+    // creation to its destruction (the guard outlives `app`); waiting counts against the deadline
+    // and polls it and the cancel flag every few milliseconds (another plan's solve can hold the
+    // lock for seconds).
+    static std::timed_mutex ipopt_mutex;
+    std::unique_lock<std::timed_mutex> lock(ipopt_mutex, std::defer_lock);
+    while (!lock.try_lock_for(std::chrono::milliseconds(5))) {
+      if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+        run.cancelled = true;
+      } else if (Clock::now() >= options.deadline) {
+        run.time_limit = true;
+      } else {
+        continue;
+      }
+      run.status = "User_Requested_Stop";
+      run.message = run.cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit";
+      run.time_solver_s = Seconds(Clock::now() - t0);
+      return run;
+    }
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     Ipopt::OptionsList& o = *app->Options();
     o.SetIntegerValue("print_level", options.print_level);
