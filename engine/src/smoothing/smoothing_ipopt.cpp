@@ -13,6 +13,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 #include "smoothing/smoothing_hessian.hpp"
 
@@ -219,15 +220,18 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     // in one process abort in DMUMPS_LOAD_INIT. One solve at a time, from the application's
     // creation to its destruction (the guard outlives `app`); waiting counts against the deadline
     // and polls it and the cancel flag every few milliseconds (another plan's solve can hold the
-    // lock for seconds).
-    static std::timed_mutex ipopt_mutex;
-    std::unique_lock<std::timed_mutex> lock(ipopt_mutex, std::defer_lock);
-    while (!lock.try_lock_for(std::chrono::milliseconds(5))) {
+    // lock for seconds). A plain mutex with try_lock and a sleep, not std::timed_mutex: its
+    // try_lock_for goes through pthread_mutex_clocklock, which GCC 12's ThreadSanitizer does not
+    // see as a lock (every unlock was reported as the unlock of an unlocked mutex).
+    static std::mutex ipopt_mutex;
+    std::unique_lock<std::mutex> lock(ipopt_mutex, std::defer_lock);
+    while (!lock.try_lock()) {
       if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
         run.cancelled = true;
       } else if (Clock::now() >= options.deadline) {
         run.time_limit = true;
       } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
         continue;
       }
       run.status = "User_Requested_Stop";
