@@ -7,6 +7,7 @@
 // acceleration and the base limits, which analog1_paper does not bind (docs/ddp.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 #include <vector>
@@ -112,6 +113,32 @@ const Binding kSmall[] = {
     {"bind_turn_rate", "turn_rate", &C::base_limits, {"base_heading_rate"}},
     {"bind_rolling", "rolling", &C::rolling, {"rolling_lateral", "rolling_turn_in_place"}},
 };
+
+// reverse_drive: the TCP backs away faster than the rover could turn round, so the optimal plan
+// drives backwards (a translation with negative longitudinal displacement), passes the checker,
+// and without allow_reverse the task is infeasible.
+TEST(ReverseDrive, ThePlanReversesAndWithoutReverseItIsInfeasible) {
+  Problem p = test::LoadScenario("reverse_drive");
+  ASSERT_TRUE(p.planner.allow_reverse);
+  const DdpOutcome on = PlanDdp(p);
+  ASSERT_EQ(on.status, PlanStatus::kOptimal) << on.message;
+  CheckOptions o;
+  o.kind = TrajectoryKind::kDdp;
+  const CheckReport r = AnalyzeTrajectory(p, on.result.trajectory, o);
+  EXPECT_EQ(r.verdict.verdict, "pass") << FormatCheckReport(r, "reverse_drive");
+  const auto& q = on.result.trajectory.q;
+  int backwards = 0;
+  for (std::size_t i = 1; i < q.size(); ++i) {
+    const double along = std::cos(q[i - 1][2]) * (q[i][0] - q[i - 1][0]) +
+                         std::sin(q[i - 1][2]) * (q[i][1] - q[i - 1][1]);
+    backwards += along < -1e-9 ? 1 : 0;
+  }
+  EXPECT_GT(backwards, 0) << "no interval drives backwards";
+
+  p.planner.allow_reverse = false;
+  const DdpOutcome off = PlanDdp(p);
+  EXPECT_EQ(off.status, PlanStatus::kInfeasible) << off.message;
+}
 
 std::string Name(const testing::TestParamInfo<Binding>& i) { return std::string(i.param.name); }
 

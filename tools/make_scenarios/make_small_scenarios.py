@@ -96,7 +96,7 @@ def scenarios():
         "The TCP, pointing forward and 45 deg down, backs away along -x at 0.25 m/s: the rover "
         "must reverse (turning round takes too long); with allow_reverse false it is infeasible.",
         [wp(t, (1.5 - 0.25 * t, 0.0, 0.7), quat=FORWARD_45_DOWN) for t in range(5)],
-        start_base=[0.5, 0.1, 0.0],
+        start_base=[0.3, 0.1, 0.0],
         planner={"lattice": {"xy_step": 0.1, "heading_step": 0.2,
                              "region": {"x": [-1.0, 1.0], "y": [-0.6, 0.8]}}}))
     tiny_region = {"x": [-0.4, 0.8], "y": [-0.6, 0.6]}

@@ -118,7 +118,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
       why_not = "time limit reached during smoothing";
     } else if (!so.success) {
       // The stage's message says why (validation, cost, Ipopt) and what earlier rounds ended with.
-      why_not = "smoothing did not succeed (" + so.smoothed.solver.status + ")";
+      why_not = "smoothing did not succeed (Ipopt: " + so.smoothed.solver.status + ")";
       if (!so.smoothed.solver.message.empty()) why_not += ": " + so.smoothed.solver.message;
     } else {
       result.smoothed = std::move(so.smoothed);

@@ -295,6 +295,14 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     out.smoothed.solver.message =
         history + "smoothed trajectory fails validation: " + v.constraint + " (" + v.detail + ", " +
         std::to_string(v.value) + " vs " + std::to_string(v.limit) + ")";
+    const double penalty = nlp->Penalty(x.data());
+    if (v.constraint == "tcp_tolerance" && penalty > 0.0) {
+      // Converged with slack left in the elastic rows: no trajectory of this class (one cubic
+      // per interval and joint) near the seed keeps the TCP within the tolerance.
+      out.smoothed.solver.message +=
+          "; the elastic TCP-tolerance rows kept slack (penalty " + std::to_string(penalty) +
+          "): Ipopt found no spline trajectory near the seed within the tolerance";
+    }
     return finish();
   }
   if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {
