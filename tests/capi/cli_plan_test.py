@@ -77,7 +77,8 @@ class PlanCommand(unittest.TestCase):
         p = plan(scenario("unreachable_waypoint"), "-o", os.path.join(TMP, "cli_inf.json"))
         self.assertEqual(p.returncode, 1, p.stdout + p.stderr)
         self.assertRegex(p.stdout, r"(?m)^status\s+infeasible$")
-        self.assertRegex(p.stdout, r"(?m)^dead at\s+waypoint \d+: ")
+        # Waypoint 2 is above the arm's reach from every lattice pose: no candidate at all.
+        self.assertRegex(p.stdout, r"(?m)^dead at\s+waypoint 2: no candidate: no lattice pose")
         self.assertRegex(p.stdout, r"(?m)^\s+ddp\s+-\s+-\s+-$")
 
     def test_time_limit(self):

@@ -138,8 +138,8 @@ void PrintTable(const Summary& s, const std::string& output) {
   std::printf("%-13s %s\n", "status", owb_plan_status_string(s.status));
   if (!s.message.empty()) std::printf("%-13s %s\n", "message", s.message.c_str());
   if (s.diagnostics.first_dead_waypoint >= 0) {
-    std::printf("%-13s waypoint %d: %s\n", "dead at", s.diagnostics.first_dead_waypoint,
-                s.dead_reason.c_str());
+    // The reason begins with "waypoint <first_dead_waypoint>: ".
+    std::printf("%-13s %s\n", "dead at", s.dead_reason.c_str());
   }
   std::printf("%-18s %14s %14s %14s\n", "cost", "total", "tv", "snv");
   for (int k = 0; k < 3; ++k) {

@@ -86,7 +86,8 @@ def scenarios():
     out.append(base(
         "unreachable_waypoint",
         "Waypoint 2 is 2.5 m high, above the arm's reach: the plan must be infeasible and the "
-        "diagnostics must name waypoint 2 (no_ik).",
+        "diagnostics must name waypoint 2 (no candidate: no lattice pose has it in its reach "
+        "annulus, problem.md section 3).",
         [wp(0, (1.0, 0.0, 0.8)), wp(1, (1.1, 0.0, 0.8)), wp(2, (1.2, 0.0, 2.5)),
          wp(3, (1.3, 0.0, 0.8))],
         planner={"lattice": {"xy_step": 0.1, "heading_step": 0.2,

@@ -37,6 +37,14 @@ std::string DescribeDeadLayer(const LayerDiagnostics& d, bool no_transition, int
        << " (arm velocity/acceleration, base speed/turn rate, rolling or forbidden path)";
     return os.str();
   }
+  if (d.candidates == 0) {
+    // problem.md §3: only lattice poses whose wrist-centre reach annulus holds the waypoint are
+    // candidates, so no candidate means no base pose in the region can reach it at all.
+    os << "waypoint " << waypoint
+       << ": no candidate: no lattice pose in the base region is within the arm's reach of the "
+          "waypoint (too high, too low or too far from the region for the wrist centre)";
+    return os.str();
+  }
   os << "waypoint " << waypoint << ": no feasible node among " << d.candidates
      << " candidates (no_ik " << d.no_ik << ", joint_limits " << d.joint_limits
      << ", forbidden_area " << d.forbidden_area << ", self_collision " << d.self_collision
