@@ -138,6 +138,35 @@ TEST(ReverseDrive, ThePlanReversesAndWithoutReverseItIsInfeasible) {
   p.planner.allow_reverse = false;
   const DdpOutcome off = PlanDdp(p);
   EXPECT_EQ(off.status, PlanStatus::kInfeasible) << off.message;
+  // Dead by its transitions; the waypoints after it are still counted (problem.md §7).
+  const int dead = off.diagnostics.first_dead_waypoint;
+  ASSERT_GE(dead, 1);
+  ASSERT_EQ(off.diagnostics.layers.size(), p.task.waypoints.size());
+  EXPECT_GT(off.diagnostics.layers[dead].feasible, 0);
+  for (std::size_t i = dead; i < off.diagnostics.layers.size(); ++i) {
+    EXPECT_EQ(off.diagnostics.layers[i].waypoint, static_cast<int>(i));
+    EXPECT_EQ(off.diagnostics.layers[i].reachable, 0) << i;
+  }
+}
+
+// unreachable_waypoint: waypoint 2 has no candidate; waypoint 3 after it still gets its counts,
+// feasible nodes and none reachable.
+TEST(InfeasibleDiagnostics, EveryWaypointIsCountedAfterTheDeadOne) {
+  const Problem p = test::LoadScenario("unreachable_waypoint");
+  const DdpOutcome out = PlanDdp(p);
+  ASSERT_EQ(out.status, PlanStatus::kInfeasible) << out.message;
+  EXPECT_EQ(out.diagnostics.first_dead_waypoint, 2);
+  EXPECT_NE(out.message.find("no candidate"), std::string::npos) << out.message;
+  ASSERT_EQ(out.diagnostics.layers.size(), 4U);
+  EXPECT_EQ(out.diagnostics.layers[2].candidates, 0);
+  const LayerDiagnostics& after = out.diagnostics.layers[3];
+  EXPECT_EQ(after.waypoint, 3);
+  EXPECT_GT(after.candidates, 0);
+  EXPECT_GT(after.feasible, 0);
+  EXPECT_EQ(after.reachable, 0);
+  EXPECT_EQ(after.candidates, after.no_ik + after.joint_limits + after.forbidden_area +
+                                  after.self_collision + after.environment_collision +
+                                  after.shadow + after.feasible);
 }
 
 std::string Name(const testing::TestParamInfo<Binding>& i) { return std::string(i.param.name); }

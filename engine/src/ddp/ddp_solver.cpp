@@ -83,6 +83,10 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   // Where a stop was seen (for the message): the waypoint and the phase.
   int stop_waypoint = 0;
   const char* stop_phase = "ik";
+  // After the first dead layer the remaining waypoints still get their node counts (problem.md
+  // §7: counts for each waypoint), without relaxation: nothing there is reachable.
+  bool dead = false;
+  bool counts_cut = false;  // a stop came while counting after the dead layer
   for (int i = 0; i < n_wp; ++i) {
     stop_waypoint = i;
     stop_phase = "ik";
@@ -113,6 +117,16 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     stop_phase = "relaxation";
     Layer& layer = layers[i];
     out.stats.nodes += layer.size();
+    if (dead) {
+      out.diagnostics.layers.push_back(diag);  // reachable stays 0
+      layer.ReleaseHeavy();
+      if (controls.progress && !controls.progress(static_cast<double>(i + 1) / n_wp)) {
+        stop_phase = "progress callback";
+        stop.Cancel();
+        break;
+      }
+      continue;
+    }
 
     if (i == 0) {
       for (int n = 0; n < layer.size(); ++n) layer.best[n] = layer.node_cost[n];
@@ -137,7 +151,9 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     if (diag.reachable == 0 && out.diagnostics.first_dead_waypoint < 0) {
       out.diagnostics.first_dead_waypoint = i;
       out.diagnostics.dead_reason = DescribeDeadLayer(diag, diag.feasible > 0, i);
-      break;
+      dead = true;
+      layer.ReleaseHeavy();
+      if (i > 0) layers[i - 1].ReleaseHeavy();
     }
     if (controls.progress && !controls.progress(static_cast<double>(i + 1) / n_wp)) {
       stop_phase = "progress callback";
@@ -153,7 +169,16 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     out.parallel_wall_s = exec.parallel_seconds();
     out.cpu_s.total = CpuNow() - c_start;
   };
-  if (stop.reason() != StopReason::kNone) {
+  // A stop while counting the waypoints after the dead one does not change the verdict.
+  if (dead && stop.reason() != StopReason::kNone) {
+    counts_cut = true;
+    out.diagnostics.notes.push_back(
+        std::string("node counts end at waypoint ") +
+        std::to_string(static_cast<int>(out.diagnostics.layers.size()) - 1) + ": " +
+        (stop.reason() == StopReason::kCancelled ? "cancelled" : "time limit") +
+        " while counting after the dead waypoint");
+  }
+  if (stop.reason() != StopReason::kNone && !counts_cut) {
     out.status =
         stop.reason() == StopReason::kCancelled ? PlanStatus::kCancelled : PlanStatus::kTimeLimit;
     out.message =
