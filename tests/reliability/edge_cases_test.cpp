@@ -81,7 +81,9 @@ TEST(SunAboveHorizon, IsChecked) {
   const PlanResult r = Plan(p, Threads(1));
   ExpectSound(p, r, "sun above the horizon");
   ASSERT_TRUE(r.has_ddp) << r.message;
-  const CheckRow* shadow = AnalyzeTrajectory(p, r.ddp.trajectory).Row("shadow");
+  // The report must outlive the row pointer (a temporary here was a use after free, ASan).
+  const CheckReport report = AnalyzeTrajectory(p, r.ddp.trajectory);
+  const CheckRow* shadow = report.Row("shadow");
   ASSERT_NE(shadow, nullptr);
   EXPECT_NE(shadow->status, RowStatus::kOff);
   EXPECT_GT(shadow->evaluations, 0);
