@@ -86,7 +86,6 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   // After the first dead layer the remaining waypoints still get their node counts (problem.md
   // §7: counts for each waypoint), without relaxation: nothing there is reachable.
   bool dead = false;
-  bool counts_cut = false;  // a stop came while counting after the dead layer
   for (int i = 0; i < n_wp; ++i) {
     stop_waypoint = i;
     stop_phase = "ik";
@@ -171,14 +170,13 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   };
   // A stop while counting the waypoints after the dead one does not change the verdict.
   if (dead && stop.reason() != StopReason::kNone) {
-    counts_cut = true;
     out.diagnostics.notes.push_back(
         std::string("node counts end at waypoint ") +
         std::to_string(static_cast<int>(out.diagnostics.layers.size()) - 1) + ": " +
         (stop.reason() == StopReason::kCancelled ? "cancelled" : "time limit") +
         " while counting after the dead waypoint");
   }
-  if (stop.reason() != StopReason::kNone && !counts_cut) {
+  if (stop.reason() != StopReason::kNone && !dead) {
     out.status =
         stop.reason() == StopReason::kCancelled ? PlanStatus::kCancelled : PlanStatus::kTimeLimit;
     out.message =
