@@ -85,7 +85,6 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
   const char* stop_phase = "ik";
   // After the first dead layer the remaining waypoints still get their node counts (problem.md
   // §7: counts for each waypoint), without relaxation: nothing there is reachable.
-  bool dead = false;
   for (int i = 0; i < n_wp; ++i) {
     stop_waypoint = i;
     stop_phase = "ik";
@@ -116,43 +115,36 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     stop_phase = "relaxation";
     Layer& layer = layers[i];
     out.stats.nodes += layer.size();
-    if (dead) {
-      out.diagnostics.layers.push_back(diag);  // reachable stays 0
+    if (out.diagnostics.first_dead_waypoint >= 0) {
+      out.diagnostics.layers.push_back(diag);  // after the dead layer: reachable stays 0
       layer.ReleaseHeavy();
-      if (controls.progress && !controls.progress(static_cast<double>(i + 1) / n_wp)) {
-        stop_phase = "progress callback";
-        stop.Cancel();
-        break;
-      }
-      continue;
-    }
-
-    if (i == 0) {
-      for (int n = 0; n < layer.size(); ++n) layer.best[n] = layer.node_cost[n];
     } else {
-      const IntervalRules rules = MakeIntervalRules(problem, i);
-      auto it = stencils.find(rules.dt);
-      if (it == stencils.end()) {
-        it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt, &stop)).first;
+      if (i == 0) {
+        for (int n = 0; n < layer.size(); ++n) layer.best[n] = layer.node_cost[n];
+      } else {
+        const IntervalRules rules = MakeIntervalRules(problem, i);
+        auto it = stencils.find(rules.dt);
+        if (it == stencils.end()) {
+          it = stencils.emplace(rules.dt, BuildStencil(lattice, base_rules, rules.dt, &stop)).first;
+        }
+        if (stop.StopRequested()) break;  // the stencil may be incomplete
+        src_grid.Build(layers[i - 1].poses, lattice.n_headings);
+        const RelaxStats rs = Relax(rules, it->second, layers[i - 1], src_grid, checks, exec, stop,
+                                    &relax_scratch, &layer);
+        out.stats.transitions += rs.transitions;
+        layers[i - 1].ReleaseHeavy();
+        out.stats.time_s.relaxation += Seconds(t2, Clock::now());
+        out.cpu_s.relaxation += CpuNow() - c2;
       }
-      if (stop.StopRequested()) break;  // the stencil may be incomplete
-      src_grid.Build(layers[i - 1].poses, lattice.n_headings);
-      const RelaxStats rs = Relax(rules, it->second, layers[i - 1], src_grid, checks, exec, stop,
-                                  &relax_scratch, &layer);
-      out.stats.transitions += rs.transitions;
-      layers[i - 1].ReleaseHeavy();
-      out.stats.time_s.relaxation += Seconds(t2, Clock::now());
-      out.cpu_s.relaxation += CpuNow() - c2;
-    }
-    if (stop.StopRequested()) break;
-    for (int n = 0; n < layer.size(); ++n) diag.reachable += layer.best[n] < kUnreachable ? 1 : 0;
-    out.diagnostics.layers.push_back(diag);
-    if (diag.reachable == 0 && out.diagnostics.first_dead_waypoint < 0) {
-      out.diagnostics.first_dead_waypoint = i;
-      out.diagnostics.dead_reason = DescribeDeadLayer(diag, diag.feasible > 0, i);
-      dead = true;
-      layer.ReleaseHeavy();
-      if (i > 0) layers[i - 1].ReleaseHeavy();
+      if (stop.StopRequested()) break;
+      for (int n = 0; n < layer.size(); ++n) diag.reachable += layer.best[n] < kUnreachable ? 1 : 0;
+      out.diagnostics.layers.push_back(diag);
+      if (diag.reachable == 0) {
+        out.diagnostics.first_dead_waypoint = i;
+        out.diagnostics.dead_reason = DescribeDeadLayer(diag, diag.feasible > 0, i);
+        layer.ReleaseHeavy();
+        if (i > 0) layers[i - 1].ReleaseHeavy();
+      }
     }
     if (controls.progress && !controls.progress(static_cast<double>(i + 1) / n_wp)) {
       stop_phase = "progress callback";
@@ -169,6 +161,7 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     out.cpu_s.total = CpuNow() - c_start;
   };
   // A stop while counting the waypoints after the dead one does not change the verdict.
+  const bool dead = out.diagnostics.first_dead_waypoint >= 0;
   if (dead && stop.reason() != StopReason::kNone) {
     out.diagnostics.notes.push_back(
         std::string("node counts end at waypoint ") +
@@ -186,7 +179,7 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
     finish();
     return out;
   }
-  if (out.diagnostics.first_dead_waypoint >= 0) {
+  if (dead) {
     out.status = PlanStatus::kInfeasible;
     out.message = out.diagnostics.dead_reason;
     finish();

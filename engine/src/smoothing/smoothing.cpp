@@ -204,16 +204,8 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   }
 
   const auto stopped = [&] {
-    if (controls.cancel != nullptr && controls.cancel->load(std::memory_order_relaxed)) {
-      out.cancelled = true;
-    } else if (Clock::now() >= opt.deadline) {
-      out.time_limit = true;
-    } else {
-      return false;
-    }
-    out.smoothed.solver = {
-        "User_Requested_Stop", out.stats.iterations,
-        out.cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit"};
+    if (!RequestedStop(opt, &out.cancelled, &out.time_limit)) return false;
+    out.smoothed.solver = {"User_Requested_Stop", out.stats.iterations, StopMessage(out.cancelled)};
     return true;
   };
   if (stopped()) return finish();

@@ -128,14 +128,7 @@ class SmoothingTnlp final : public Ipopt::TNLP {
                              const Ipopt::IpoptData* /*ip_data*/,
                              Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     run_->iterations = iter;
-    if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed)) {
-      run_->cancelled = true;
-      return false;
-    }
-    if (Clock::now() >= options_.deadline) {
-      run_->time_limit = true;
-      return false;
-    }
+    if (RequestedStop(options_, &run_->cancelled, &run_->time_limit)) return false;
     if (options_.progress) {
       const double f = std::min(1.0, static_cast<double>(iter) / std::max(1, options_.max_iter));
       if (!options_.progress(f)) {
@@ -211,6 +204,17 @@ const char* IpoptStatusName(int status) {
   }
 }
 
+bool RequestedStop(const IpoptRunOptions& options, bool* cancelled, bool* time_limit) {
+  if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+    *cancelled = true;
+  } else if (Clock::now() >= options.deadline) {
+    *time_limit = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
                   const IpoptRunOptions& options) {
   IpoptRun run;
@@ -226,16 +230,12 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     static std::mutex ipopt_mutex;
     std::unique_lock<std::mutex> lock(ipopt_mutex, std::defer_lock);
     while (!lock.try_lock()) {
-      if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
-        run.cancelled = true;
-      } else if (Clock::now() >= options.deadline) {
-        run.time_limit = true;
-      } else {
+      if (!RequestedStop(options, &run.cancelled, &run.time_limit)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
         continue;
       }
       run.status = "User_Requested_Stop";
-      run.message = run.cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit";
+      run.message = StopMessage(run.cancelled);
       run.time_solver_s = Seconds(Clock::now() - t0);
       return run;
     }
@@ -277,10 +277,8 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     }
     run.status = IpoptStatusName(status);
     run.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
-    if (run.time_limit) {
-      run.message = "smoothing stopped by the time limit";
-    } else if (run.cancelled) {
-      run.message = "smoothing cancelled";
+    if (run.time_limit || run.cancelled) {
+      run.message = StopMessage(run.cancelled);
     } else if (!run.converged) {
       run.message = std::string("Ipopt did not converge: ") + run.status;
     }

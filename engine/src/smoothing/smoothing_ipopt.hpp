@@ -33,6 +33,14 @@ struct IpoptRunOptions {
   const IpoptMultipliers* warm = nullptr;
 };
 
+/// The stop requested now, if any (the cancel flag first, then the deadline): sets *cancelled
+/// or *time_limit and returns true, else returns false and sets nothing.
+bool RequestedStop(const IpoptRunOptions& options, bool* cancelled, bool* time_limit);
+/// The result sentence of a stopped smoothing.
+inline const char* StopMessage(bool cancelled) {
+  return cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit";
+}
+
 struct IpoptRun {
   bool returned_point = false;  ///< x holds Ipopt's last iterate
   bool converged = false;       ///< Solve_Succeeded or Solved_To_Acceptable_Level
