@@ -3,9 +3,8 @@
 # Extra arguments go to ctest (e.g. -L unit, or -LE slow). Without arguments the browser tests
 # (label browser, outside the default preset) run too; OWB_SKIP_BROWSER=1 leaves them out where
 # no browser can be installed. Without arguments the unit and scenario suites (labels unit,
-# scenario; the capi tests carry unit) then run again under AddressSanitizer + UBSan, and the
-# unit suite under ThreadSanitizer (presets asan, tsan: build/asan, build/tsan, Debug -O1, no
-# benchmarks);
+# scenario; the capi tests carry unit) then run again under AddressSanitizer + UBSan and under
+# ThreadSanitizer (presets asan, tsan: build/asan, build/tsan, Debug -O1, no benchmarks);
 # OWB_SKIP_SANITIZERS=1 leaves them out locally. CI (.ci/run) runs everything.
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 owb_install_missing
@@ -16,13 +15,9 @@ if [ $# -eq 0 ] && [ "${OWB_SKIP_BROWSER:-0}" != "1" ]; then
   ctest --test-dir build/dev -L browser --output-on-failure --timeout 900
 fi
 if [ $# -eq 0 ] && [ "${OWB_SKIP_SANITIZERS:-0}" != "1" ]; then
-  # ThreadSanitizer runs the unit label only (the concurrency tests, the C API's threads, the
-  # parallel kernels against their serial twins): its 5-20x slowdown on the scenario plans would
-  # take CI's 2 cores past the budget (docs/reliability.md).
   for preset in asan tsan; do
     owb_build "$preset"
     cd "$OWB_ROOT"
-    if [ "$preset" = asan ]; then labels="unit|scenario"; else labels="unit"; fi
-    ctest --preset "$preset" -L "$labels"
+    ctest --preset "$preset" -L "unit|scenario"
   done
 fi
