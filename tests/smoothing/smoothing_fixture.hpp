@@ -2,6 +2,7 @@
 // translates along its heading (problem.md §6 tests), and seeds made with SolveTaskIk.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -110,6 +111,7 @@ inline bool IkSeed(const Problem& p, const std::vector<BasePose2>& bases, DdpRes
 /// The base translating along its heading (h = 0) at `speed`, like the task's nominal base.
 inline std::vector<BasePose2> LineBases(int n, double dt = 1.0, double speed = 0.1) {
   std::vector<BasePose2> b;
+  b.reserve(static_cast<std::size_t>(std::max(n, 0)));
   for (int i = 0; i < n; ++i) b.push_back({speed * dt * i, 0.0, 0.0});
   return b;
 }

@@ -6,10 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "cost/trajectory_cost.hpp"
 #include "smoothing/smoothing_nlp.hpp"
@@ -149,6 +153,32 @@ TEST(Smoothing, SameResultForOneAndTwoThreads) {
   for (std::size_t k = 0; k < a.smoothed.trajectory.q.size(); ++k) {
     EXPECT_EQ(a.smoothed.trajectory.q[k], b.smoothed.trajectory.q[k]);
   }
+}
+
+// Ipopt's Initialize() reads ./ipopt.opt, whose options override the stage's; the stage must
+// ignore such a file in the caller's working directory. (Each test runs in its own process
+// under ctest, so the chdir stays inside this test.)
+TEST(Smoothing, IgnoresAnIpoptOptFileInTheWorkingDirectory) {
+  const Problem p = test::LineProblem(8);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
+  const SmoothingOutcome reference = SmoothTrajectory(p, seed, test::TestControls());
+  ASSERT_TRUE(reference.success) << reference.smoothed.solver.message;
+  ASSERT_GT(reference.stats.iterations, 2);
+
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("owb_ipopt_opt_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 1\ntol 1e-1\n";
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  const SmoothingOutcome out = SmoothTrajectory(p, seed, test::TestControls());
+  std::filesystem::current_path(before);
+  std::filesystem::remove_all(dir);
+
+  EXPECT_TRUE(out.success) << out.smoothed.solver.message;
+  EXPECT_EQ(out.stats.iterations, reference.stats.iterations);
+  EXPECT_EQ(out.smoothed.cost_continuous.total, reference.smoothed.cost_continuous.total);
 }
 
 TEST(Smoothing, ValidationCatchesABrokenLimit) {

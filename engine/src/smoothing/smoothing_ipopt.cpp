@@ -13,6 +13,7 @@
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "smoothing/smoothing_hessian.hpp"
@@ -248,6 +249,9 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
     o.SetNumericValue("acceptable_constr_viol_tol", options.constr_viol_tol);
     o.SetStringValue("linear_solver", "mumps");
+    // MUMPS's QAMD ordering (6) instead of its automatic choice (7): on analog1_paper 18 ms per
+    // iteration against 23 ms, the same iterations and cost (bench/RESULTS.md, 2026-12-15).
+    o.SetIntegerValue("mumps_pivot_order", 6);
     // Ipopt relaxes every bound by 1e-8 by default; our limits already sit kLimitSafety inside
     // the spec's, and a relaxation that large would carry a solution over them.
     o.SetNumericValue("bound_relax_factor", 1e-10);
@@ -269,7 +273,9 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     // A CPU-time backstop beside the wall-clock deadline checked every iteration.
     const double remaining = Seconds(options.deadline - t0);
     if (remaining < 1e6) o.SetNumericValue("max_cpu_time", std::max(1e-3, 2.0 * remaining));
-    Ipopt::ApplicationReturnStatus status = app->Initialize();
+    // No options file: Initialize() would read ./ipopt.opt, and a stray file in the caller's
+    // working directory would silently override every option above (tolerances included).
+    Ipopt::ApplicationReturnStatus status = app->Initialize(std::string());
     if (status == Ipopt::Solve_Succeeded) {
       Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new SmoothingTnlp(nlp, start, options, &run);
       status = app->OptimizeTNLP(tnlp);
