@@ -82,7 +82,10 @@ TEST(FuzzRegressions, OccupancyMapImageNameWithNulIsAnInputError) {
     (void)io::LoadOccupancyMapYaml(yaml.string());
     ADD_FAILURE() << "accepted";
   } catch (const io::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("image: cannot read"), std::string::npos) << e.what();
+    // Refused for the NUL itself (a name cut at the NUL would name another file).
+    EXPECT_NE(std::string(e.what()).find("image: must be a file name without NUL bytes"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -88,7 +88,7 @@ void ReadMesh(const Object& o, const std::string& base_dir, Obstacle* ob) {
   std::string vpath = o.PathOf("vertices");
   if (file) {
     vpath = o.PathOf("file");
-    local = LoadMeshVertices(ResolvePath(base_dir, AsString(o.json().at("file"), vpath)), vpath);
+    local = LoadMeshVertices(ResolvePath(base_dir, AsFileName(o.json().at("file"), vpath)), vpath);
   } else {
     const nlohmann::json& arr = AsArray(o.json().at("vertices"), vpath);
     for (std::size_t i = 0; i < arr.size(); ++i) local.push_back(AsVec3(arr[i], Index(vpath, i)));
@@ -191,7 +191,7 @@ ForbiddenGrid ReadMap(const nlohmann::json& j, const std::string& path,
                       const std::string& base_dir) {
   if (j.is_object() && j.contains("yaml")) {
     const Object o(j, path, {"yaml"});
-    const std::string file = ResolvePath(base_dir, AsString(j.at("yaml"), o.PathOf("yaml")));
+    const std::string file = ResolvePath(base_dir, AsFileName(j.at("yaml"), o.PathOf("yaml")));
     try {
       return LoadOccupancyMapYaml(file);
     } catch (const InputError& e) {

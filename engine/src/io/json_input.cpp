@@ -250,6 +250,13 @@ std::string AsString(const nlohmann::json& j, const std::string& path) {
   return j.get<std::string>();
 }
 
+std::string AsFileName(const nlohmann::json& j, const std::string& path) {
+  std::string s = AsString(j, path);
+  if (s.empty()) Fail(path, "must be a file name, not an empty string");
+  if (s.find('\0') != std::string::npos) Fail(path, "must be a file name without NUL bytes");
+  return s;
+}
+
 const nlohmann::json& AsArray(const nlohmann::json& j, const std::string& path,
                               std::size_t min_size, std::size_t max_size) {
   if (!j.is_array()) Fail(path, "must be an array, not " + TypeName(j));

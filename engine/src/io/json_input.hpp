@@ -84,6 +84,9 @@ double AsNumber(const nlohmann::json& j, const std::string& path);
 bool AsBool(const nlohmann::json& j, const std::string& path);
 std::int64_t AsInteger(const nlohmann::json& j, const std::string& path);
 std::string AsString(const nlohmann::json& j, const std::string& path);
+/// A file name: a non-empty string without NUL bytes (the file system would read a name cut at
+/// the first NUL, i.e. another file).
+std::string AsFileName(const nlohmann::json& j, const std::string& path);
 /// An array (error otherwise), size within [min_size, max_size].
 const nlohmann::json& AsArray(const nlohmann::json& j, const std::string& path,
                               std::size_t min_size = 0, std::size_t max_size = SIZE_MAX);

@@ -291,6 +291,9 @@ ForbiddenGrid LoadOccupancyMapYaml(const std::string& yaml_file) {
   }
 
   const YamlValue& image_key = kv.at("image");
+  if (image_key.text.find('\0') != std::string::npos) {
+    Fail(where(image_key), "image: must be a file name without NUL bytes");
+  }
   const std::string image = (!image_key.text.empty() && image_key.text[0] == '/')
                                 ? image_key.text
                                 : Dirname(yaml_file) + image_key.text;
