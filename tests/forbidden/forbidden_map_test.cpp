@@ -282,6 +282,36 @@ TEST(ForbiddenMap, RectangleSweepIsConservative) {
                                Footprint::kRectangle, e));
 }
 
+// ClearRadius (the relaxation's quick reject of the path test) is conservative: no forbidden
+// point within it, so no segment confined to that disc meets an area; and it is not vacuous
+// (about the bounding boxes' Chebyshev gap).
+TEST(ForbiddenMap, ClearRadiusIsConservative) {
+  EXPECT_EQ(ForbiddenMap().ClearRadius(0.0, 0.0), std::numeric_limits<double>::infinity());
+  ForbiddenAreas a = Square(1.0, -0.6, 1.6, -0.2);
+  a.grids.push_back(Grid3x2());
+  const ForbiddenMap m(a);
+  EXPECT_NEAR(m.ClearRadius(3.0, -0.4), 1.4, 1e-6);  // 1.4 m right of the square's box
+  EXPECT_LE(m.ClearRadius(1.3, -0.4), 0.0);          // inside it
+  std::mt19937_64 gen(11);
+  std::uniform_real_distribution<double> u(-3.0, 4.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  int tested = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const V2 p(u(gen), u(gen));
+    const double r = m.ClearRadius(p.x(), p.y());
+    if (!(r > 0.0)) continue;
+    ++tested;
+    EXPECT_GE(m.SignedDistance(p.x(), p.y(), nullptr), r) << p.transpose();
+    // A segment between two points of the disc of radius r.
+    V2 e0(unit(gen), unit(gen));
+    V2 e1(unit(gen), unit(gen));
+    e0 *= 0.999 * r / std::max(1.0, e0.norm());
+    e1 *= 0.999 * r / std::max(1.0, e1.norm());
+    EXPECT_FALSE(m.SegmentForbidden(p + e0, p + e1)) << p.transpose();
+  }
+  EXPECT_GT(tested, 1000);
+}
+
 TEST(ForbiddenMap, SignedDistanceAndGradient) {
   ForbiddenAreas a = Square(1.0, -0.6, 1.6, -0.2);
   a.grids.push_back(Grid3x2());

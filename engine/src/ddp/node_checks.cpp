@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "collision/collision_model.hpp"
 #include "forbidden/forbidden_map.hpp"
@@ -89,19 +90,19 @@ bool NodeChecks::ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W, NodeCheck
   return !impl_->collision.ArmShadowFree(p_W, &data.impl->collision);
 }
 
-bool NodeChecks::PathsMayBeForbidden(double x, double y, double path_length) const {
-  if (impl_->forbidden.empty()) return false;
+double NodeChecks::PathCheckLength(double x, double y) const {
+  if (impl_->forbidden.empty()) return std::numeric_limits<double>::infinity();
   // Every point of a path (segment or arc) is within its length of its end; a rectangle
-  // footprint adds the envelope's reach and the sweep's inflation. Generous on purpose: this
-  // only decides whether the exact test runs.
-  double reach = 1.5 * path_length + 1e-3;
+  // footprint adds the envelope's reach and the sweep's inflation. Generous on purpose (the
+  // factor 1.5, the millimetre): this only decides whether the exact test runs.
+  double reach = 1e-3;
   if (impl_->footprint == Footprint::kRectangle) {
     const Envelope& e = impl_->envelope;
     const double ex = std::max(std::abs(e.x_min), std::abs(e.x_max));
     const double ey = std::max(std::abs(e.y_min), std::abs(e.y_max));
     reach += std::hypot(ex, ey) + 4.0 * kSweepInflation;
   }
-  return impl_->forbidden.DiscMayMeet(x, y, reach);
+  return (impl_->forbidden.ClearRadius(x, y) - reach) / 1.5;
 }
 
 bool NodeChecks::PathForbidden(double x0, double y0, double h0, double x1, double y1,

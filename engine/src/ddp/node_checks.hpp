@@ -61,9 +61,10 @@ class NodeChecks {
   /// Arm bodies vs the shadow ray; points in W.
   [[nodiscard]] bool ArmShadows(const std::array<Eigen::Vector3d, 6>& p_W,
                                 NodeCheckData& data) const;
-  /// False when no base path of length ≤ `path_length` that ends at (x, y) can meet a
-  /// forbidden area (PathForbidden is then false for each; the footprint is accounted for).
-  [[nodiscard]] bool PathsMayBeForbidden(double x, double y, double path_length) const;
+  /// A length L such that no base path shorter than L that ends at (x, y) can meet a
+  /// forbidden area (PathForbidden is then false for it; the footprint is accounted for):
+  /// +∞ without forbidden areas, ≤ 0 near one.
+  [[nodiscard]] double PathCheckLength(double x, double y) const;
   /// The base path between two poses crosses a forbidden area (problem.md §4 item 9).
   [[nodiscard]] bool PathForbidden(double x0, double y0, double h0, double x1, double y1,
                                    double h1) const;

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "kernels/arm_kinematics.hpp"
 
@@ -30,10 +31,10 @@ struct PairBase {
 
 /// Best source for each of up to 8 target nodes of one target pose.
 struct TargetBest {
-  std::array<double, kern::kMaxIkBranches> cost;
-  std::array<std::int32_t, kern::kMaxIkBranches> src;
-  std::array<double, kern::kMaxIkBranches> speed;
-  std::array<double, kern::kMaxIkBranches> rate;
+  std::array<double, kern::kMaxIkBranches> cost{};
+  std::array<std::int32_t, kern::kMaxIkBranches> src{};
+  std::array<double, kern::kMaxIkBranches> speed{};
+  std::array<double, kern::kMaxIkBranches> rate{};
   void Reset() {
     cost.fill(kUnreachable);
     src.fill(-1);
@@ -45,7 +46,7 @@ struct TargetBest {
 struct TargetBlock {
   int t0 = 0;
   int count = 0;
-  std::array<std::array<double, kern::kArmDof>, kern::kMaxIkBranches> q;
+  std::array<std::array<double, kern::kArmDof>, kern::kMaxIkBranches> q{};
   void Load(const Layer& dst, int tp) {
     t0 = dst.poses.first[tp];
     count = dst.poses.first[tp + 1] - t0;
@@ -137,7 +138,7 @@ std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, c
         continue;
       }
     }
-    std::array<double, kern::kArmDof> qs;
+    std::array<double, kern::kArmDof> qs{};
     std::array<double, kern::kArmDof> qds{};
     for (int j = 0; j < kern::kArmDof; ++j) qs[j] = src.q[j][s];
     if (kVelocity && kAcceleration && implied != nullptr && implied[s] != 0) {
@@ -273,13 +274,6 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
   scratch->pose_transitions.assign(static_cast<std::size_t>(n_tp), 0);
   bool src_off_lattice = false;
   for (const LatticePose& p : src.poses.lattice) src_off_lattice = src_off_lattice || p.m < 0;
-  // Per target heading, the longest base path of its stencil: target poses farther than that
-  // from every forbidden area skip the path test of all their moves.
-  std::vector<double> longest(stencil.into.size(), 0.0);
-  for (std::size_t m = 0; m < stencil.into.size(); ++m) {
-    for (const StencilEntry& en : stencil.into[m])
-      longest[m] = std::max(longest[m], en.path_length);
-  }
 
   const PairLimits lim(rules);
   const PairKernel kernel = PickKernel(rules);
@@ -297,13 +291,16 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
         evaluated = RelaxAllPoses(rules, src, checks, *dst, tp, &best);
       } else {
         tb.Load(*dst, tp);
-        const bool check_path =
-            rules.forbidden_path &&
-            checks.PathsMayBeForbidden(dst->poses.x[tp], dst->poses.y[tp], longest[t.m]);
+        // Moves shorter than this cannot meet a forbidden area: their path test is skipped.
+        const double check_from = rules.forbidden_path
+                                      ? checks.PathCheckLength(dst->poses.x[tp], dst->poses.y[tp])
+                                      : std::numeric_limits<double>::infinity();
         for (const StencilEntry& en : stencil.into[t.m]) {
           const std::int32_t sp = src_grid.Find(t.k - en.dk, t.l - en.dl, en.m_src);
           if (sp < 0) continue;
-          if (check_path && !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind)) continue;
+          if (en.path_length >= check_from &&
+              !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind))
+            continue;
           const PairBase pb{en.snv, en.speed, en.rate, en.kind};
           evaluated += kernel(lim, scratch->implied.data(), src, sp, tb, pb, &best);
         }

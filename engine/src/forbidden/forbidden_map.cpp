@@ -224,20 +224,16 @@ bool ForbiddenMap::PathForbidden(const BasePath& path, Footprint footprint,
   return SegmentForbidden(V2(path.from.x, path.from.y), V2(path.to.x, path.to.y));
 }
 
-bool ForbiddenMap::DiscMayMeet(double x, double y, double radius) const {
-  const double r = radius + kTol;
-  for (const Polygon& p : polygons_) {
-    if (x + r >= p.lo.x() && x - r <= p.hi.x() && y + r >= p.lo.y() && y - r <= p.hi.y()) {
-      return true;
-    }
-  }
-  for (const Grid& g : grids_) {
-    if (x + r >= g.ox && x - r <= g.ox + g.w * g.res && y + r >= g.oy &&
-        y - r <= g.oy + g.h * g.res) {
-      return true;
-    }
-  }
-  return false;
+double ForbiddenMap::ClearRadius(double x, double y) const {
+  // Chebyshev gap to each box: a disc of radius r meets the box's bounding square only if
+  // r ≥ the gap, and the box itself only then too.
+  double clear = std::numeric_limits<double>::infinity();
+  const auto gap = [&](double lo_x, double lo_y, double hi_x, double hi_y) {
+    clear = std::min(clear, std::max(std::max(lo_x - x, x - hi_x), std::max(lo_y - y, y - hi_y)));
+  };
+  for (const Polygon& p : polygons_) gap(p.lo.x(), p.lo.y(), p.hi.x(), p.hi.y());
+  for (const Grid& g : grids_) gap(g.ox, g.oy, g.ox + g.w * g.res, g.oy + g.h * g.res);
+  return clear - kTol;
 }
 
 double ForbiddenMap::SignedDistance(double x, double y, V2* gradient) const {

@@ -63,10 +63,10 @@ class ForbiddenMap {
   [[nodiscard]] bool PathForbidden(const BasePath& path, Footprint footprint,
                                    const Envelope& envelope) const;
 
-  /// False when no forbidden area comes within `radius` of (x, y) (bounding boxes of the
-  /// polygons and grids, grown by kBoundaryTolerance): a conservative quick reject of every
-  /// query confined to that disc.
-  [[nodiscard]] bool DiscMayMeet(double x, double y, double radius) const;
+  /// A radius r such that no forbidden area comes within r of (x, y), from the bounding boxes
+  /// of the polygons and grids grown by kBoundaryTolerance (≤ 0 inside a box; +∞ with no
+  /// area): a conservative quick reject of every query confined to a smaller disc.
+  [[nodiscard]] double ClearRadius(double x, double y) const;
 
   /// Signed distance of the point (x, y) to the forbidden set: > 0 outside (distance to the
   /// nearest area), ≤ 0 inside (minus the distance to the nearest free point). *gradient (may be
