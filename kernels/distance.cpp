@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace owb::kern {
@@ -122,7 +123,7 @@ double MinInside(const V3& a, const V3& d, const V3& h, double s_in, double s_ou
   // The six lines l_k(s) = σ·(a_i + s d_i) - h_i, k = 2i + (σ < 0).
   double m[6];
   double c[6];
-  for (int i = 0; i < 3; ++i) {
+  for (std::ptrdiff_t i = 0; i < 3; ++i) {
     m[2 * i] = d[i];
     c[2 * i] = a[i] - h[i];
     m[2 * i + 1] = -d[i];

@@ -4,8 +4,9 @@
 // least once per layer; the options reach the planner; the last error is per thread.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
-#include <cstring>
+#include <cstdint>
 #include <string>
 #include <thread>
 #include <vector>
@@ -48,6 +49,12 @@ int StatusOf(const owb_result* r) {
   return s;
 }
 
+// The same bits in every field (so -0 and +0 differ, and equal NaNs match).
+bool SameBits(const owb_cost& a, const owb_cost& b) {
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  return bits(a.total) == bits(b.total) && bits(a.tv) == bits(b.tv) && bits(a.snv) == bits(b.snv);
+}
+
 // What must be bit-identical between two plans of one problem: trajectories, branches, costs.
 struct Plan {
   int status = -1;
@@ -56,9 +63,8 @@ struct Plan {
   owb_cost ddp{}, smoothed{};
   bool operator==(const Plan& o) const {
     return status == o.status && ddp_q == o.ddp_q && smoothed_q == o.smoothed_q &&
-           smoothed_qd == o.smoothed_qd && branches == o.branches &&
-           std::memcmp(&ddp, &o.ddp, sizeof ddp) == 0 &&
-           std::memcmp(&smoothed, &o.smoothed, sizeof smoothed) == 0;
+           smoothed_qd == o.smoothed_qd && branches == o.branches && SameBits(ddp, o.ddp) &&
+           SameBits(smoothed, o.smoothed);
   }
 };
 

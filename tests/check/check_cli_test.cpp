@@ -26,7 +26,7 @@ int RunCheck(const std::string& scenario, const std::string& result) {
 }
 
 std::string Write(const PlanResult& r, const std::string& name) {
-  const std::string path = ::testing::TempDir() + name;
+  std::string path = ::testing::TempDir() + name;  // not const: returned
   std::string error;
   EXPECT_TRUE(WriteResultFile(path, r, &error)) << error;
   return path;

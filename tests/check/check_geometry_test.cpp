@@ -37,6 +37,7 @@ TEST(CheckGeometry, BoxCylinderAndPolytopeAgainstClosedForms) {
   EXPECT_NEAR(SignedDistance(box, Convex::Point(c + 0.2 * n, 0.05)), -0.1 - 0.05, 1e-6);
   // The same box as a polytope of its 8 corners.
   std::vector<Vector3d> corners;
+  corners.reserve(8);
   for (int k = 0; k < 8; ++k) {
     corners.push_back(
         c + R * Vector3d((k & 1) ? 0.3 : -0.3, (k & 2) ? 0.2 : -0.2, (k & 4) ? 0.1 : -0.1));

@@ -139,7 +139,7 @@ RefShape FromObstacle(const Obstacle& o) {
   return s;
 }
 
-Obstacle MakeBox(V3 c, V3 size, double yaw) {
+Obstacle MakeBox(const V3& c, const V3& size, double yaw) {
   Obstacle o;
   o.shape = ObstacleShape::kBox;
   o.X_WO.translation() = c;

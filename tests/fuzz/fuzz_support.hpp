@@ -29,7 +29,7 @@ inline const std::string& ScratchDir() {
 
 /// Writes `size` bytes to ScratchDir()/name and returns the full path.
 inline std::string WriteScratch(const std::string& name, const void* data, std::size_t size) {
-  const std::string path = ScratchDir() + "/" + name;
+  std::string path = ScratchDir() + "/" + name;  // not const: returned
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
   if (!out) {

@@ -1,6 +1,7 @@
 #include "io/json_schema_check.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace owb::test {
 namespace {
@@ -17,6 +18,16 @@ bool HasType(const nlohmann::json& doc, const std::string& type) {
            (doc.is_number_float() && std::floor(doc.get<double>()) == doc.get<double>());
   }
   return false;
+}
+
+// The JSON pointer of a member: path + "/" + name, built in place.
+std::string Child(const std::string& path, const std::string& name) {
+  std::string out;
+  out.reserve(path.size() + 1 + name.size());
+  out += path;
+  out += '/';
+  out += name;
+  return out;
 }
 
 }  // namespace
@@ -56,7 +67,7 @@ void SchemaChecker::Check(const nlohmann::json& s, const nlohmann::json& doc,
     } else if (key == "properties") {
       if (!doc.is_object()) continue;
       for (const auto& [name, sub] : value.items()) {
-        if (doc.contains(name)) Check(sub, doc.at(name), path + "/" + name, errors);
+        if (doc.contains(name)) Check(sub, doc.at(name), Child(path, name), errors);
       }
     } else if (key == "required") {
       if (!doc.is_object()) continue;
@@ -72,7 +83,7 @@ void SchemaChecker::Check(const nlohmann::json& s, const nlohmann::json& doc,
         if (value.is_boolean()) {
           if (!value.get<bool>()) fail("unknown property \"" + name + "\"");
         } else {
-          Check(value, sub, path + "/" + name, errors);
+          Check(value, sub, Child(path, name), errors);
         }
       }
     } else if (key == "items") {

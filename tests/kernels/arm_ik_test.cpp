@@ -261,8 +261,9 @@ TEST(IkBatch, MatchesThePerPoseSolver) {
     }
   }
   const int n = static_cast<int>(x.size());
-  std::vector<std::vector<double>> q(7, std::vector<double>(n * 8));
-  std::vector<std::uint8_t> branch(n * 8), count(n);
+  const auto slots = static_cast<std::size_t>(n) * 8;
+  std::vector<std::vector<double>> q(7, std::vector<double>(slots));
+  std::vector<std::uint8_t> branch(slots), count(static_cast<std::size_t>(n));
   kern::IkTableView view;
   for (int j = 0; j < 7; ++j) view.q[j] = q[j].data();
   view.branch = branch.data();

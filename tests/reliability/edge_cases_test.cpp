@@ -141,7 +141,7 @@ void ExpectStationaryTaskPlans(const kern::ArmQ& arm_q, const std::string& what)
   Problem p0;
   Read(LineScenario({0.0, 1.0, 2.0}), &p0);
   Q q{};
-  for (int j = 0; j < kern::kArmDof; ++j) q[static_cast<std::size_t>(3 + j)] = arm_q[j];
+  for (int j = 0; j < kern::kArmDof; ++j) q[3 + static_cast<std::size_t>(j)] = arm_q[j];
   const Eigen::Isometry3d X_WE = TcpPose(p0.robot, q);
   const Eigen::Quaterniond quat(X_WE.linear());
   nlohmann::json j = TinyScenario();

@@ -67,7 +67,7 @@ TEST(FuzzRegressions, OccupancyMapHugeHeaderFailsTruncatedWithoutAllocating) {
 
 // A fresh directory under the test's temporary folder.
 std::filesystem::path FreshDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / name;
+  std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / name;  // returned
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -97,7 +97,8 @@ TEST(MemoryBudget, CountsTheStencils) {
       e.stencil_entries * static_cast<std::int64_t>(sizeof(StencilEntry));
   ASSERT_GT(stencil_bytes, e.peak_bytes / 2) << "the stencil must dominate this estimate";
   const double mib = 1024.0 * 1024.0;
-  p.planner.memory_budget_mb = static_cast<double>(e.peak_bytes - stencil_bytes / 2) / mib;
+  p.planner.memory_budget_mb =
+      (static_cast<double>(e.peak_bytes) - 0.5 * static_cast<double>(stencil_bytes)) / mib;
   const PlanResult refused = Plan(p, Threads(1));
   EXPECT_EQ(refused.status, PlanStatus::kInvalidInput);
   EXPECT_NE(refused.message.find("base-move stencils of up to " +

@@ -41,7 +41,7 @@ TEST(MeshContainment, EveryLinkVertexInsideTheUnionOfArmBodies) {
   const kern::SrsArm geometry = robot.Arm();
   std::mt19937_64 gen(20261214);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::array<double, 8> worst;
+  std::array<double, 8> worst{};
   worst.fill(-1e9);
   std::array<int, 8> worst_config{};
   constexpr int kConfigs = 1000;

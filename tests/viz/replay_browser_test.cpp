@@ -91,8 +91,8 @@ class ReplayAnalog1 : public ::testing::Test {
     std::string out;
     FILE* pipe = popen(cmd.c_str(), "r");
     if (pipe == nullptr) return out;
-    std::array<char, 65536> buf;
-    std::size_t n;
+    std::array<char, 65536> buf{};
+    std::size_t n = 0;
     while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
     pclose(pipe);
     fs::remove_all(profile);

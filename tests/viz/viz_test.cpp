@@ -382,10 +382,12 @@ TEST(JointTrajectoryYaml, ReadBackByAYamlParser) {
     const std::string json = (dir / "traj.json").string();
     std::ofstream(yaml) << viz::MakeJointTrajectoryYaml(
         traj, ros2 ? viz::RosVersion::kRos2 : viz::RosVersion::kRos1, "test: a, b");
-    const std::string cmd =
+    std::string cmd =
         "/usr/bin/python3 -c 'import json, sys, yaml; "
-        "json.dump(yaml.safe_load(open(sys.argv[1])), open(sys.argv[2], \"w\"))' " +
-        yaml + " " + json;
+        "json.dump(yaml.safe_load(open(sys.argv[1])), open(sys.argv[2], \"w\"))' ";
+    cmd += yaml;
+    cmd += ' ';
+    cmd += json;
     ASSERT_EQ(std::system(cmd.c_str()), 0) << "python3-yaml (Debian) is needed";
     std::ifstream in(json);
     const nlohmann::json j = nlohmann::json::parse(in);

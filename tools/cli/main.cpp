@@ -12,7 +12,9 @@
 #include "version_command.hpp"
 #include "viz_commands.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Run(int argc, char** argv) {
   CLI::App app{"optiwb: optimal whole-body trajectories for mobile manipulators"};
   app.require_subcommand(1);
   int exit_code = 0;
@@ -34,4 +36,17 @@ int main(int argc, char** argv) {
     return 3;
   }
   return exit_code;
+}
+
+}  // namespace
+
+// Nothing escapes main: an exception outside Run's own handlers (CLI11's exit(), an allocation
+// failure while building the commands) is an internal error.
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (...) {
+    std::fputs("optiwb: internal error\n", stderr);
+    return 3;
+  }
 }

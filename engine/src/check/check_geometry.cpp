@@ -71,7 +71,7 @@ Eigen::Vector3d Convex::CoreSupport(const Eigen::Vector3d& d) const {
     case CoreKind::kCylinder: {
       const Eigen::Vector3d axis = b - a;
       const double len2 = axis.squaredNorm();
-      const Eigen::Vector3d end = d.dot(a) >= d.dot(b) ? a : b;
+      Eigen::Vector3d end = d.dot(a) >= d.dot(b) ? a : b;  // not const: returned
       Eigen::Vector3d d_perp = d;
       if (len2 > 0.0) d_perp -= (d.dot(axis) / len2) * axis;
       const double n = d_perp.norm();
@@ -106,8 +106,9 @@ struct Simplex {
 };
 
 Eigen::Vector3d ClosestOnSegment(Simplex* s) {
-  const Eigen::Vector3d a = s->p[0];
-  const Eigen::Vector3d b = s->p[1];
+  // Copies, not references (s->p changes below), and not const: they are returned.
+  Eigen::Vector3d a = s->p[0];
+  Eigen::Vector3d b = s->p[1];
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0.0 ? -a.dot(ab) / len2 : 0.0;
@@ -125,9 +126,10 @@ Eigen::Vector3d ClosestOnSegment(Simplex* s) {
 
 // Closest point of triangle (p0, p1, p2) to the origin; s keeps the vertices that span it.
 Eigen::Vector3d ClosestOnTriangle(Simplex* s) {
-  const Eigen::Vector3d a = s->p[0];
-  const Eigen::Vector3d b = s->p[1];
-  const Eigen::Vector3d c = s->p[2];
+  // Copies (s->p changes below), not const: they are returned.
+  Eigen::Vector3d a = s->p[0];
+  Eigen::Vector3d b = s->p[1];
+  Eigen::Vector3d c = s->p[2];
   const Eigen::Vector3d ab = b - a;
   const Eigen::Vector3d ac = c - a;
   const double d1 = -ab.dot(a);

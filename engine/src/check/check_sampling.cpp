@@ -131,6 +131,7 @@ std::vector<DenseSample> GridTimes(const Problem& problem, const Trajectory& tra
                                    bool waypoints_only) {
   const auto& wps = problem.task.waypoints;
   std::vector<double> times;
+  times.reserve(wps.size() + (waypoints_only ? 0 : traj.t.size()));
   for (const Waypoint& w : wps) times.push_back(w.t);
   if (!waypoints_only) {
     for (double t : traj.t) {

@@ -126,7 +126,7 @@ std::int64_t StencilEntriesBound(const Lattice& lattice, const BaseRules& rules,
   const double bound = rules.rolling && rules.model == BaseMotion::kTurnInPlace
                            ? nh * (nh + side * side)
                            : nh * nh * side * side;
-  constexpr double kCap = static_cast<double>(std::numeric_limits<std::int64_t>::max() / 2);
+  constexpr double kCap = static_cast<double>(std::numeric_limits<std::int64_t>::max()) / 2.0;
   return static_cast<std::int64_t>(std::min(bound, kCap));
 }
 
@@ -230,7 +230,7 @@ void EnumerateCandidates(const Problem& problem, const Lattice& lattice, int way
     bl1 = std::max(bl1, d.l1);
   }
   if (bk0 > bk1) return;
-  const auto ny = static_cast<std::size_t>(bl1 - bl0 + 1);
+  const auto ny = static_cast<std::size_t>(bl1 - bl0) + 1;
   const auto words = static_cast<std::size_t>((lattice.n_headings + 63) / 64);
   std::vector<std::uint64_t> marks(static_cast<std::size_t>(bk1 - bk0 + 1) * ny * words, 0);
   for (std::int32_t m = 0; m < lattice.n_headings; ++m) {

@@ -23,7 +23,7 @@ void PoseGrid::Build(const LayerPoses& poses, int n_headings) {
     cells_.clear();
     return;
   }
-  ny_ = static_cast<std::size_t>(l1_ - l0_ + 1);
+  ny_ = static_cast<std::size_t>(l1_ - l0_) + 1;
   cells_.assign(static_cast<std::size_t>(k1_ - k0_ + 1) * ny_ * nh_, -1);
   for (std::size_t i = 0; i < poses.lattice.size(); ++i) {
     const LatticePose& p = poses.lattice[i];

@@ -16,7 +16,6 @@ namespace owb {
 namespace {
 
 using io::AsArray;
-using io::AsInteger;
 using io::AsNumbers;
 using io::Fail;
 using io::Index;

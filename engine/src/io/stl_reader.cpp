@@ -78,7 +78,8 @@ bool ReadBinary(const std::string& path, const std::string& bytes, StlMesh* out,
     for (int k = 0; k < 3; ++k) {
       Eigen::Vector3d v;
       for (int c = 0; c < 3; ++c) {
-        const std::size_t off = base + 12 + 12 * static_cast<std::size_t>(k) + 4 * c;
+        const std::size_t off =
+            base + 12 + 12 * static_cast<std::size_t>(k) + 4 * static_cast<std::size_t>(c);
         const float x = ReadFloat(data + off);
         if (!std::isfinite(x)) {
           return Fail(error, path + ": non-finite coordinate in facet " + std::to_string(f) +

@@ -16,7 +16,7 @@ constexpr int kDegree = 3;
 CubicBspline::CubicBspline(const std::vector<double>& times) : times_(times) {
   if (times_.size() < 2) throw std::invalid_argument("CubicBspline: needs at least 2 times");
   const int n = static_cast<int>(times_.size());
-  knots_.resize(static_cast<std::size_t>(n + 6));
+  knots_.resize(static_cast<std::size_t>(n) + 6);
   for (int j = 0; j < n + 6; ++j) knots_[j] = times_[std::clamp(j - 3, 0, n - 1)];
 }
 

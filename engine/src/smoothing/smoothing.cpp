@@ -119,6 +119,7 @@ Trajectory SampleTrajectory(const Problem& problem, const SmoothingNlp& nlp,
   const double rate = problem.planner.output_rate_hz > 0.0 ? problem.planner.output_rate_hz : 10.0;
   // (time, interval): waypoints take their outgoing interval, the last one its incoming one.
   std::vector<std::pair<double, int>> samples;
+  samples.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) samples.emplace_back(wps[i].t, i < n - 1 ? i + 1 : n - 1);
   for (long k = 1;; ++k) {
     const double t = t0 + static_cast<double>(k) / rate;

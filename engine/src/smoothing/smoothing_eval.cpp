@@ -4,6 +4,7 @@
 // chained through the base path (base_path.hpp) and the B-spline basis to the block's
 // variables.
 #include <algorithm>
+#include <cstddef>
 
 #include "smoothing/smoothing_nlp.hpp"
 #include "smoothing/smoothing_nlp_detail.hpp"
@@ -214,9 +215,9 @@ void SmoothingNlp::EvalPose(const Block& b, const double* x, double* g, double* 
   for (int r = 0; r < 3; ++r) {
     std::array<double, kDof> dq{};
     for (int c = 0; c < kDof; ++c) dq[c] = J(r, c);
-    ChainQ(p, dq.data(), jac + r * kIntervalVars);
+    ChainQ(p, dq.data(), jac + static_cast<std::ptrdiff_t>(r) * kIntervalVars);
     for (int c = 0; c < kDof; ++c) dq[c] = Jo(r, c);
-    ChainQ(p, dq.data(), jac + (3 + r) * kIntervalVars);
+    ChainQ(p, dq.data(), jac + static_cast<std::ptrdiff_t>(3 + r) * kIntervalVars);
   }
 }
 
@@ -236,7 +237,7 @@ void SmoothingNlp::EvalTcpTolerance(const Block& b, const double* x, double* g, 
     if (jac == nullptr) continue;
     const Eigen::Matrix<double, 6, kDof> J = TcpJacobian(problem_.robot, p.q);
     const Eigen::Matrix<double, 1, kDof> dq = 2.0 * inv_tol2 * e.transpose() * J.topRows<3>();
-    ChainQ(p, dq.data(), jac + (k - 1) * kIntervalVars);
+    ChainQ(p, dq.data(), jac + static_cast<std::ptrdiff_t>(k - 1) * kIntervalVars);
   }
 }
 

@@ -6,6 +6,7 @@
 // the rigid motion of rover bodies with the base.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "collision/collision_model.hpp"
 #include "forbidden/forbidden_map.hpp"
@@ -118,8 +119,8 @@ std::vector<Eigen::Vector2d> FootprintPoints(const Problem& problem) {
       Eigen::Vector2d(e.x_max, e.y_max), Eigen::Vector2d(e.x_min, e.y_max)};
   std::vector<Eigen::Vector2d> out;
   for (int c = 0; c < 4; ++c) {
-    const Eigen::Vector2d a = corner[c];
-    const Eigen::Vector2d b = corner[(c + 1) % 4];
+    const Eigen::Vector2d& a = corner[c];
+    const Eigen::Vector2d& b = corner[(c + 1) % 4];
     const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.1)));
     for (int k = 0; k < n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
   }
@@ -207,7 +208,7 @@ void SmoothingNlp::EvalCollision(const Block& b, const double* x, double* g, dou
         ChainQ(p, dq.data(), row.data());
       }
       SoftMinAdd(k == 0, d.distance, row.data(), kIntervalVars, &m[r], &sum[r],
-                 jac != nullptr ? jac + r * kIntervalVars : nullptr);
+                 jac != nullptr ? jac + static_cast<std::ptrdiff_t>(r) * kIntervalVars : nullptr);
     }
   }
   SoftMinFinish(b.rows, kIntervalVars, m, sum, g, jac);
@@ -239,7 +240,7 @@ void SmoothingNlp::EvalForbidden(const Block& b, const double* x, double* g, dou
         for (int v = 0; v < kBaseVars; ++v) row[v] = dq.transpose() * base.dq_dz.col(v);
       }
       SoftMinAdd(k == 0, d, row.data(), kBaseVars, &m[r], &sum[r],
-                 jac != nullptr ? jac + r * kBaseVars : nullptr);
+                 jac != nullptr ? jac + static_cast<std::ptrdiff_t>(r) * kBaseVars : nullptr);
     }
   }
   SoftMinFinish(b.rows, kBaseVars, m, sum, g, jac);
@@ -260,7 +261,7 @@ void SmoothingNlp::EvalShadow(const Block& b, const double* x, double* g, double
     if (jac == nullptr) continue;
     Eigen::Matrix<double, 1, kDof> dq = Eigen::Matrix<double, 1, kDof>::Zero();
     BodyTerms(problem_.robot, shadow_bodies_[r], -1.0, d.s_a, d.p_a_W, d.normal_W, pts, J, &dq);
-    ChainQ(p, dq.data(), jac + r * kIntervalVars);
+    ChainQ(p, dq.data(), jac + static_cast<std::ptrdiff_t>(r) * kIntervalVars);
   }
 }
 

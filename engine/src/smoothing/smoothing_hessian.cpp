@@ -31,7 +31,7 @@ FdHessian::FdHessian(const SmoothingNlp& nlp) : nlp_(nlp) {
     }
     color_[v] = (group % kGroupPeriod) * kPerGroup + local;
   }
-  by_color_.resize(kGroupPeriod * kPerGroup);
+  by_color_.resize(static_cast<std::size_t>(kGroupPeriod) * kPerGroup);
   for (int v = 0; v < n; ++v) by_color_[color_[v]].push_back(v);
   std::set<std::pair<int, int>> entries;
   std::array<int, kIntervalVars> vars{};

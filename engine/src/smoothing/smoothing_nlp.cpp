@@ -88,9 +88,10 @@ void SmoothingNlp::BuildStart(const DdpResult& seed) {
   double h = q[0][2];
   for (int i = 0; i < n_wp_; ++i) {
     if (i > 0) h += kern::WrapAngle(q[i][2] - q[i - 1][2]);
-    x0_[3 * i] = q[i][0];
-    x0_[3 * i + 1] = q[i][1];
-    x0_[3 * i + 2] = h;
+    const auto o = 3 * static_cast<std::size_t>(i);
+    x0_[o] = q[i][0];
+    x0_[o + 1] = q[i][1];
+    x0_[o + 2] = h;
   }
   // The rover's start and goal poses are the DDP's first and last poses (problem.md §2).
   auto fix = [&](int i) {

@@ -119,6 +119,7 @@ struct RowKey {
   RowKind kind = RowKind::kWaypointPose;
   int a = 0;
   int b = 0;
+  // NOLINTNEXTLINE(modernize-use-nullptr): clang-tidy 14 misreads the defaulted comparison
   friend auto operator<=>(const RowKey&, const RowKey&) = default;
 };
 
