@@ -13,8 +13,13 @@ target_link_libraries(owb_capi PRIVATE owb_engine owb_warnings)
 target_compile_definitions(owb_capi PRIVATE OWB_BUILDING_LIBRARY
   OWB_VERSION_STRING="${PROJECT_VERSION}")
 set(OWB_CAPI_MAP ${CMAKE_CURRENT_SOURCE_DIR}/optiwb.map)
-target_link_options(owb_capi PRIVATE "LINKER:--version-script=${OWB_CAPI_MAP}"
-  "LINKER:--no-undefined")
+target_link_options(owb_capi PRIVATE "LINKER:--version-script=${OWB_CAPI_MAP}")
+# Every symbol resolved at link time, except under the fuzz preset: clang links its sanitizer
+# runtimes into executables only, so a sanitized shared library leaves __asan_*/__ubsan_*
+# for the executable that loads it.
+if(NOT OWB_FUZZ)
+  target_link_options(owb_capi PRIVATE "LINKER:--no-undefined")
+endif()
 set_target_properties(owb_capi PROPERTIES
   OUTPUT_NAME optiwb
   EXPORT_NAME optiwb
