@@ -94,8 +94,8 @@ std::string ScenarioSummary(const Problem& p) {
       static_cast<long long>(est.region_cells), static_cast<long long>(est.candidate_poses),
       static_cast<long long>(est.max_layer_poses), static_cast<long long>(est.nodes_upper_bound));
   out("memory     estimated peak %.1f MiB of a budget of %.1f MiB\n",
-      static_cast<double>(est.peak_bytes) / 1048576.0,
-      static_cast<double>(MemoryBudgetBytes(p)) / 1048576.0);
+      static_cast<double>(est.peak_bytes) / static_cast<double>(kBytesPerMiB),
+      static_cast<double>(MemoryBudgetBytes(p)) / static_cast<double>(kBytesPerMiB));
   out("cost       sigma %g; base motion %s, reverse %s; smoothing %s\n", s.sigma,
       s.base_motion == BaseMotion::kArc ? "arc" : "turn_in_place", s.allow_reverse ? "yes" : "no",
       s.smoothing.enabled ? "on" : "off");

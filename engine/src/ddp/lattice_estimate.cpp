@@ -66,7 +66,8 @@ LatticeEstimate EstimateLattice(const Problem& problem) {
 
 std::int64_t MemoryBudgetBytes(const Problem& problem) {
   if (problem.planner.memory_budget_mb > 0.0) {
-    return static_cast<std::int64_t>(problem.planner.memory_budget_mb * 1024.0 * 1024.0);
+    return static_cast<std::int64_t>(problem.planner.memory_budget_mb *
+                                     static_cast<double>(kBytesPerMiB));
   }
   const long pages = sysconf(_SC_PHYS_PAGES);
   const long page_size = sysconf(_SC_PAGE_SIZE);

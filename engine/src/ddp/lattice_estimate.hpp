@@ -31,4 +31,7 @@ LatticeEstimate EstimateLattice(const Problem& problem);
 /// The memory budget in bytes: planner.memory_budget_mb, or half the physical memory when 0.
 std::int64_t MemoryBudgetBytes(const Problem& problem);
 
+/// Bytes per MiB (memory_budget_mb and the messages about it).
+inline constexpr std::int64_t kBytesPerMiB = std::int64_t{1024} * 1024;
+
 }  // namespace owb

@@ -200,9 +200,9 @@ void CheckLatticeSize(const Problem& p) {
                   "lattice too large: estimated peak memory %.4g MiB (%lld candidate poses, "
                   "%d headings) exceeds the memory budget of %.4g MiB; use a coarser xy_step or "
                   "heading_step, a smaller region, or raise planner.memory_budget_mb",
-                  static_cast<double>(est.peak_bytes) / 1048576.0,
+                  static_cast<double>(est.peak_bytes) / static_cast<double>(kBytesPerMiB),
                   static_cast<long long>(est.candidate_poses), est.headings,
-                  static_cast<double>(budget) / 1048576.0);
+                  static_cast<double>(budget) / static_cast<double>(kBytesPerMiB));
     Fail("planner.lattice", buf);
   }
 }

@@ -17,21 +17,19 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr std::int64_t kMiB = std::int64_t{1024} * 1024;
-
 std::string MemoryMessage(const LatticeEstimate& e, std::int64_t budget) {
   std::ostringstream os;
   if (!e.enumerated) {
     os << "planner.lattice: a layer would have more than " << e.max_layer_poses
-       << " candidate poses, far beyond the memory budget of " << budget / kMiB
+       << " candidate poses, far beyond the memory budget of " << budget / kBytesPerMiB
        << " MiB (planner.memory_budget_mb); use a coarser xy_step or heading_step";
     return os.str();
   }
-  os << "planner.lattice: the DDP needs an estimated " << e.peak_bytes / kMiB << " MiB ("
+  os << "planner.lattice: the DDP needs an estimated " << e.peak_bytes / kBytesPerMiB << " MiB ("
      << e.candidate_poses << " candidate poses, " << e.nodes_upper_bound << " nodes at most";
   if (e.stencil_entries > 0)
     os << ", base-move stencils of up to " << e.stencil_entries << " moves";
-  os << ") but the memory budget is " << budget / kMiB << " MiB (planner.memory_budget_mb)";
+  os << ") but the memory budget is " << budget / kBytesPerMiB << " MiB (planner.memory_budget_mb)";
   return os.str();
 }
 
