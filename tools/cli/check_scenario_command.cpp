@@ -1,7 +1,9 @@
 #include "check_scenario_command.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <memory>
 #include <numbers>
@@ -16,13 +18,16 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
+// printf into a growing text; the compiler checks every call's format against its arguments.
 struct Appender {
   std::string text;
-  template <typename... Args>
-  void operator()(const char* fmt, Args... args) {
-    char buf[512];
-    std::snprintf(buf, sizeof buf, fmt, args...);
-    text += buf;
+  [[gnu::format(printf, 2, 3)]] void operator()(const char* fmt, ...) {
+    std::array<char, 512> buf{};
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buf.data(), buf.size(), fmt, args);
+    va_end(args);
+    text += buf.data();
   }
 };
 
