@@ -51,6 +51,10 @@ void BM_Ddp(benchmark::State& state, double xy, double heading) {
   state.counters["threads"] = threads;
   state.counters["nodes"] = static_cast<double>(out.stats.nodes);
   state.counters["transitions"] = static_cast<double>(out.stats.transitions);
+  state.counters["bounded_frac"] = out.stats.transitions > 0
+                                       ? static_cast<double>(out.transitions_bounded) /
+                                             static_cast<double>(out.stats.transitions)
+                                       : 0.0;
   state.counters["ik_s"] = t.ik;
   state.counters["feas_s"] = t.feasibility;
   state.counters["relax_s"] = t.relaxation;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "ddp/feasibility.hpp"
@@ -38,8 +39,10 @@ void ExpectSameNodes(const Layer& a, const Layer& b, int waypoint) {
 }
 
 // Builds the layers of `p` one after the other; relaxes each with Relax at 1 and 2 threads and
-// with RelaxReference, and compares. Returns the reachable nodes of the last layer.
-int ExpectRelaxEqualsReference(const Problem& p, int max_waypoints = 1000) {
+// with RelaxReference, and compares. Returns the reachable nodes of the last layer; `bounded`
+// gets the pairs Relax decided by its cost bound (the reference has none).
+int ExpectRelaxEqualsReference(const Problem& p, int max_waypoints = 1000,
+                               std::int64_t* bounded = nullptr) {
   const NodeChecks checks(p);
   const Lattice lattice = MakeLattice(p);
   const BaseRules base_rules = MakeBaseRules(p);
@@ -82,6 +85,10 @@ int ExpectRelaxEqualsReference(const Problem& p, int max_waypoints = 1000) {
           Relax(rules, it->second, prev, grid, checks, parallel, stop, &relax_scratch, &two);
       EXPECT_EQ(s1.transitions, rs.transitions) << "waypoint " << i;
       EXPECT_EQ(s2.transitions, rs.transitions) << "waypoint " << i;
+      EXPECT_EQ(rs.bounded, 0) << "waypoint " << i;
+      EXPECT_EQ(s2.bounded, s1.bounded) << "waypoint " << i;
+      EXPECT_LE(s1.bounded, s1.transitions) << "waypoint " << i;
+      if (bounded != nullptr) *bounded += s1.bounded;
       ExpectSameNodes(layer, reference, i);
       ExpectSameNodes(two, reference, i);
     }
@@ -94,7 +101,9 @@ int ExpectRelaxEqualsReference(const Problem& p, int max_waypoints = 1000) {
 }
 
 TEST(RelaxMatchesReference, Analog1CoarseWithAcceleration) {
-  EXPECT_GT(ExpectRelaxEqualsReference(Analog1Coarse(), 14), 0);
+  std::int64_t bounded = 0;
+  EXPECT_GT(ExpectRelaxEqualsReference(Analog1Coarse(), 14, &bounded), 0);
+  EXPECT_GT(bounded, 0);  // the comparison covers the cost bound
 }
 
 // Acceleration limits of 2 rad/s², below a5–a7's velocity limits (2.27–2.36 rad/s over the
@@ -109,7 +118,9 @@ TEST(RelaxMatchesReference, Analog1CoarseWithTightAcceleration) {
 TEST(RelaxMatchesReference, Analog1CoarseWithoutAcceleration) {
   Problem p = Analog1Coarse();
   p.planner.constraints.acceleration = false;
-  EXPECT_GT(ExpectRelaxEqualsReference(p, 14), 0);
+  std::int64_t bounded = 0;
+  EXPECT_GT(ExpectRelaxEqualsReference(p, 14, &bounded), 0);
+  EXPECT_GT(bounded, 0);
 }
 
 TEST(RelaxMatchesReference, Analog1CoarseArcWithBaseAcceleration) {

@@ -132,6 +132,7 @@ DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpC
         const RelaxStats rs = Relax(rules, it->second, layers[i - 1], src_grid, checks, exec, stop,
                                     &relax_scratch, &layer);
         out.stats.transitions += rs.transitions;
+        out.transitions_bounded += rs.bounded;
         layers[i - 1].ReleaseHeavy();
         out.stats.time_s.relaxation += Seconds(t2, Clock::now());
         out.cpu_s.relaxation += CpuNow() - c2;

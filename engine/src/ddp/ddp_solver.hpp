@@ -36,6 +36,8 @@ struct DdpOutcome {
   /// Wall time inside the executor's parallel loops, s; stats.time_s.total minus this is the
   /// serial part (at 1 thread its share f bounds the 2-thread speed-up by 1/(f + (1-f)/2)).
   double parallel_wall_s = 0.0;
+  /// Of stats.transitions, those the relaxation's cost bound decided without a pair test.
+  std::int64_t transitions_bounded = 0;
 };
 
 DdpOutcome SolveDdp(const Problem& problem, const NodeChecks& checks, const DdpControls& controls);

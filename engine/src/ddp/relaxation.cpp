@@ -3,11 +3,18 @@
 // The pair test is the plain scalar loop with early exit, over a target pose's joint values
 // gathered once per target pose and a source node's once per source node; the acceleration
 // test is skipped for source nodes whose velocity limits imply it (exact, PairLimits).
-// Measured alternatives that lost (docs/ddp.md): SSE2 lanes over the ≤ 8 target branches with
-// joint-interval bounds per source pose and node (velocity gap, cost lower bound) cost 19 ns
-// per transition against this loop's 13.5 ns (process CPU, paper lattice): a pose has about
-// 3.5 feasible branches, so most lanes are idle and the bounds are pure overhead; a pose-level
-// velocity-gap reject alone gains nothing either.
+//
+// An exact cost bound decides most pairs without testing them: every pair from source node s
+// costs at least best_s + (1-σ)·snv of the move (|Δq|²/Δt ≥ 0), and in floating point too
+// (each operation of the cost is monotone in its operands). A target pose visits its source
+// poses cheapest bound first; a source pose whose bound (its cheapest reachable node) exceeds
+// every target node's best so far ends the visit, a source node or a target node the same way
+// one level down. The result is the same bits as without it (ties go to the lowest source node,
+// whatever the order); RelaxReference has no bound and the tests compare the two.
+//
+// Measured alternatives that lost (docs/ddp.md): SSE2 and AVX2 kernels over target branches,
+// source nodes or the joints of one pair, with and without joint-interval bounds: fewer
+// instructions but no less time.
 #include "ddp/relaxation.hpp"
 
 #include <algorithm>
@@ -84,12 +91,19 @@ struct PairLimits {
 };
 
 // One source node (joint values qs, velocities qds) against every node of the target pose.
-template <bool kVelocity, bool kAcceleration>
+// With kBound, a target node whose best already costs less than the bound of every pair from
+// this source node (from + w·snv, see Relax) is not tested.
+template <bool kVelocity, bool kAcceleration, bool kBound>
 void RelaxSourceNode(const PairLimits& lim, int s, double from,
                      const std::array<double, kern::kArmDof>& qs,
                      const std::array<double, kern::kArmDof>& qds, const TargetBlock& tb,
-                     const PairBase& base, TargetBest* best) {
+                     const PairBase& base, TargetBest* best, std::int64_t* bounded) {
+  const double bound = from + lim.w_snv * base.snv;
   for (int n = 0; n < tb.count; ++n) {
+    if (kBound && bound > best->cost[n]) {
+      ++*bounded;
+      continue;
+    }
     double sq = 0.0;
     bool ok = true;
     for (int j = 0; j < kern::kArmDof; ++j) {
@@ -120,11 +134,14 @@ void RelaxSourceNode(const PairLimits& lim, int s, double from,
 }
 
 // All node pairs between source pose sp and the target pose in `tb`. Returns the pairs
-// evaluated. The switches are template parameters: the loop over the 7 joints has no test
-// that does not apply.
-template <bool kVelocity, bool kAcceleration, bool kBaseAcceleration>
+// evaluated (decided by a test or by the bound). The switches are template parameters: the
+// loop over the 7 joints has no test that does not apply. With kBound, source nodes whose
+// bound exceeds `worst` (the largest best of the target nodes) are skipped, and so are the
+// target nodes that already have a best below the bound (RelaxSourceNode).
+template <bool kVelocity, bool kAcceleration, bool kBaseAcceleration, bool kBound>
 std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, const Layer& src,
-                           int sp, const TargetBlock& tb, const PairBase& base, TargetBest* best) {
+                           int sp, const TargetBlock& tb, const PairBase& base, double worst,
+                           TargetBest* best, std::int64_t* bounded) {
   const int s0 = src.poses.first[sp];
   const int s1 = src.poses.first[sp + 1];
   std::int64_t evaluated = 0;
@@ -132,6 +149,10 @@ std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, c
     const double from = src.best[s];
     if (from == kUnreachable) continue;
     evaluated += tb.count;
+    if (kBound && from + lim.w_snv * base.snv > worst) {
+      *bounded += tb.count;
+      continue;
+    }
     if constexpr (kBaseAcceleration) {
       if (!(std::abs(base.speed - src.base_speed[s]) <= lim.base_a_lim) ||
           !(std::abs(base.rate - src.base_rate[s]) <= lim.base_alpha_lim)) {
@@ -142,19 +163,21 @@ std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, c
     std::array<double, kern::kArmDof> qds{};
     for (int j = 0; j < kern::kArmDof; ++j) qs[j] = src.q[j][s];
     if (kVelocity && kAcceleration && implied != nullptr && implied[s] != 0) {
-      RelaxSourceNode<kVelocity, false>(lim, s, from, qs, qds, tb, base, best);
+      RelaxSourceNode<kVelocity, false, kBound>(lim, s, from, qs, qds, tb, base, best, bounded);
       continue;
     }
     if constexpr (kAcceleration) {
       for (int j = 0; j < kern::kArmDof; ++j) qds[j] = src.qd[j][s];
     }
-    RelaxSourceNode<kVelocity, kAcceleration>(lim, s, from, qs, qds, tb, base, best);
+    RelaxSourceNode<kVelocity, kAcceleration, kBound>(lim, s, from, qs, qds, tb, base, best,
+                                                      bounded);
   }
   return evaluated;
 }
 
 using PairKernel = std::int64_t (*)(const PairLimits&, const std::uint8_t*, const Layer&, int,
-                                    const TargetBlock&, const PairBase&, TargetBest*);
+                                    const TargetBlock&, const PairBase&, double, TargetBest*,
+                                    std::int64_t*);
 
 // Per source node: 1 when the velocity limits imply the acceleration limits (PairLimits).
 void MarkImplied(const PairLimits& lim, const IntervalRules& r, const Layer& src,
@@ -172,18 +195,19 @@ void MarkImplied(const PairLimits& lim, const IntervalRules& r, const Layer& src
   });
 }
 
-template <bool kV, bool kA>
+template <bool kV, bool kA, bool kB>
 PairKernel PickKernel(bool base_acceleration) {
-  return base_acceleration ? &RelaxPosePair<kV, kA, true> : &RelaxPosePair<kV, kA, false>;
+  return base_acceleration ? &RelaxPosePair<kV, kA, true, kB> : &RelaxPosePair<kV, kA, false, kB>;
 }
 
+template <bool kB>
 PairKernel PickKernel(const IntervalRules& r) {
   if (r.velocity) {
-    return r.acceleration ? PickKernel<true, true>(r.base_acceleration)
-                          : PickKernel<true, false>(r.base_acceleration);
+    return r.acceleration ? PickKernel<true, true, kB>(r.base_acceleration)
+                          : PickKernel<true, false, kB>(r.base_acceleration);
   }
-  return r.acceleration ? PickKernel<false, true>(r.base_acceleration)
-                        : PickKernel<false, false>(r.base_acceleration);
+  return r.acceleration ? PickKernel<false, true, kB>(r.base_acceleration)
+                        : PickKernel<false, false, kB>(r.base_acceleration);
 }
 
 void StoreBest(const IntervalRules& r, const Layer& src, int tp, const TargetBest& best,
@@ -219,10 +243,11 @@ bool PairAllowed(const IntervalRules& r, const NodeChecks& checks, const Layer& 
 std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeChecks& checks,
                            const Layer& dst, int tp, TargetBest* best) {
   const PairLimits lim(r);
-  const PairKernel kernel = PickKernel(r);
+  const PairKernel kernel = PickKernel<false>(r);
   TargetBlock tb;
   tb.Load(dst, tp);
   std::int64_t evaluated = 0;
+  std::int64_t bounded = 0;  // stays 0: this kernel has no bound
   const LatticePose& t = dst.poses.lattice[tp];
   for (int sp = 0; sp < src.poses.size(); ++sp) {
     const LatticePose& f = src.poses.lattice[sp];
@@ -237,7 +262,7 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
     if (!mv.admissible) continue;
     if (!PairAllowed(r, checks, src, sp, dst, tp, mv.kind)) continue;
     const PairBase pb{mv.snv, mv.path_length / r.dt, mv.dh / r.dt, mv.kind};
-    evaluated += kernel(lim, nullptr, src, sp, tb, pb, best);
+    evaluated += kernel(lim, nullptr, src, sp, tb, pb, kUnreachable, best, &bounded);
   }
   return evaluated;
 }
@@ -276,16 +301,39 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
   for (const LatticePose& p : src.poses.lattice) src_off_lattice = src_off_lattice || p.m < 0;
 
   const PairLimits lim(rules);
-  const PairKernel kernel = PickKernel(rules);
+  const PairKernel kernel = PickKernel<true>(rules);
   MarkImplied(lim, rules, src, exec, &scratch->implied);
 
-  exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int /*slot*/) {
+  // Per source pose: its cheapest reachable node and how many are reachable (the bound).
+  const int n_sp = src.poses.size();
+  scratch->pose_from.resize(static_cast<std::size_t>(n_sp));
+  scratch->pose_reachable.resize(static_cast<std::size_t>(n_sp));
+  exec.For(0, n_sp, 4096, [&](int b, int e, int /*slot*/) {
+    for (int sp = b; sp < e; ++sp) {
+      double from = kUnreachable;
+      std::int32_t reachable = 0;
+      for (int s = src.poses.first[sp]; s < src.poses.first[sp + 1]; ++s) {
+        if (src.best[s] == kUnreachable) continue;
+        from = std::min(from, src.best[s]);
+        ++reachable;
+      }
+      scratch->pose_from[static_cast<std::size_t>(sp)] = from;
+      scratch->pose_reachable[static_cast<std::size_t>(sp)] = reachable;
+    }
+  });
+  scratch->pose_bounded.assign(static_cast<std::size_t>(n_tp), 0);
+  scratch->candidates.resize(static_cast<std::size_t>(std::max(1, exec.threads())));
+  for (auto& c : scratch->candidates) c.reserve(stencil.MaxEntries());
+
+  exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int slot) {
     if (stop.StopRequested()) return;
     TargetBest best;
     TargetBlock tb;
+    std::vector<RelaxCandidate>& cand = scratch->candidates[static_cast<std::size_t>(slot)];
     for (int tp = b; tp < e; ++tp) {
       best.Reset();
       std::int64_t evaluated = 0;
+      std::int64_t bounded = 0;
       const LatticePose& t = dst->poses.lattice[tp];
       if (stencil.dense || src_off_lattice || t.m < 0) {
         evaluated = RelaxAllPoses(rules, src, checks, *dst, tp, &best);
@@ -295,22 +343,53 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
         const double check_from = rules.forbidden_path
                                       ? checks.PathCheckLength(dst->poses.x[tp], dst->poses.y[tp])
                                       : std::numeric_limits<double>::infinity();
-        for (const StencilEntry& en : stencil.into[t.m]) {
+        const std::vector<StencilEntry>& row = stencil.into[t.m];
+        cand.clear();
+        for (std::size_t i = 0; i < row.size(); ++i) {
+          const StencilEntry& en = row[i];
           const std::int32_t sp = src_grid.Find(t.k - en.dk, t.l - en.dl, en.m_src);
           if (sp < 0) continue;
+          const double from = scratch->pose_from[static_cast<std::size_t>(sp)];
+          if (from == kUnreachable) continue;
           if (en.path_length >= check_from &&
               !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind))
             continue;
+          // Every pair of this pose pair costs from_s + w·(|Δq|²/Δt + snv) >= this in floating
+          // point too (rounding is monotone and |Δq|²/Δt >= 0).
+          cand.push_back({from + lim.w_snv * en.snv, sp, static_cast<std::int32_t>(i)});
+        }
+        // Cheapest bound first: once a bound exceeds every target node's best, no later source
+        // pose can improve (or tie) any of them. The order does not change the result: ties go
+        // to the lowest source node whatever the order of evaluation.
+        std::sort(cand.begin(), cand.end(), [](const RelaxCandidate& a, const RelaxCandidate& c) {
+          return a.bound < c.bound || (a.bound == c.bound && a.sp < c.sp);
+        });
+        double worst = kUnreachable;
+        for (std::size_t i = 0; i < cand.size(); ++i) {
+          if (cand[i].bound > worst) {
+            for (std::size_t r = i; r < cand.size(); ++r) {
+              const std::int64_t n_src =
+                  scratch->pose_reachable[static_cast<std::size_t>(cand[r].sp)];
+              evaluated += n_src * tb.count;
+              bounded += n_src * tb.count;
+            }
+            break;
+          }
+          const StencilEntry& en = row[static_cast<std::size_t>(cand[i].entry)];
           const PairBase pb{en.snv, en.speed, en.rate, en.kind};
-          evaluated += kernel(lim, scratch->implied.data(), src, sp, tb, pb, &best);
+          evaluated +=
+              kernel(lim, scratch->implied.data(), src, cand[i].sp, tb, pb, worst, &best, &bounded);
+          worst = *std::max_element(best.cost.begin(), best.cost.begin() + tb.count);
         }
       }
       StoreBest(rules, src, tp, best, dst);
       scratch->pose_transitions[tp] = evaluated;
+      scratch->pose_bounded[tp] = bounded;
     }
   });
   RelaxStats st;
   for (std::int64_t v : scratch->pose_transitions) st.transitions += v;
+  for (std::int64_t v : scratch->pose_bounded) st.bounded += v;
   return st;
 }
 

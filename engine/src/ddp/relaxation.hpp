@@ -38,7 +38,22 @@ struct IntervalRules {
 IntervalRules MakeIntervalRules(const Problem& problem, int i);
 
 struct RelaxStats {
-  std::int64_t transitions = 0;  ///< (source node, target node) pairs evaluated
+  /// (reachable source node, target node) pairs of the pose pairs the stencil admits (and whose
+  /// base path is allowed): every candidate edge of the interval, including those the cost bound
+  /// decided without testing them pair by pair.
+  std::int64_t transitions = 0;
+  /// Of those, the pairs decided by the cost bound without a pair test: the source node's (or its
+  /// pose's cheapest node's) best plus the move's base cost already exceeds the target node's
+  /// (or every target node's) best so far, so they can neither win nor tie.
+  std::int64_t bounded = 0;
+};
+
+/// One admitted source pose of a target pose, with the lower bound of every transition from it:
+/// the cheapest reachable node's cost plus the move's base cost.
+struct RelaxCandidate {
+  double bound = 0.0;
+  std::int32_t sp = 0;     ///< source pose
+  std::int32_t entry = 0;  ///< stencil entry
 };
 
 /// Per-target-pose scratch (transition counts), sized by the caller before the loops.
@@ -47,6 +62,14 @@ struct RelaxScratch {
   /// Per source node: the velocity limits imply the acceleration limits (their test skipped;
   /// RelaxReference always runs it, and the tests compare the two bit for bit).
   std::vector<std::uint8_t> implied;
+  /// Per source pose: the cheapest reachable node's best cost (kUnreachable if none) and the
+  /// number of reachable nodes.
+  std::vector<double> pose_from;
+  std::vector<std::int32_t> pose_reachable;
+  /// Per executor slot: a target pose's admitted source poses (capacity: the stencil's largest
+  /// row, reserved before the loops).
+  std::vector<std::vector<RelaxCandidate>> candidates;
+  std::vector<std::int64_t> pose_bounded;
 };
 
 /// Relaxes `dst` from `src`. src.best must be set; fills dst.best, pred, qd, base_speed/rate.
