@@ -22,16 +22,23 @@ namespace {
 // every evaluation, so a libm or compiler change may move the optimum slightly.
 constexpr double kGoldenTolerance = 1e-6;
 
-TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBothTerms) {
-  const std::string dir = std::string(OWB_SOURCE_DIR) + "/scenarios/analog1_paper/";
-  Problem p;
+const std::string kDir = std::string(OWB_SOURCE_DIR) + "/scenarios/analog1_paper/";
+
+// analog1_paper and its DDP plan at 2 threads.
+void PlanAnalog1PaperDdp(Problem* p, DdpOutcome* ddp) {
   std::string error;
-  ASSERT_TRUE(ReadScenarioFile(dir + "scenario.json", &p, &error)) << error;
-  const NodeChecks checks(p);
+  ASSERT_TRUE(ReadScenarioFile(kDir + "scenario.json", p, &error)) << error;
+  const NodeChecks checks(*p);
   DdpControls dc;
   dc.threads = 2;
-  const DdpOutcome ddp = SolveDdp(p, checks, dc);
-  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
+  *ddp = SolveDdp(*p, checks, dc);
+  ASSERT_EQ(ddp->status, PlanStatus::kOptimal) << ddp->message;
+}
+
+TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBothTerms) {
+  Problem p;
+  DdpOutcome ddp;
+  ASSERT_NO_FATAL_FAILURE(PlanAnalog1PaperDdp(&p, &ddp));
 
   Problem q = p;
   q.planner.constraints.shadow = false;
@@ -51,7 +58,7 @@ TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBot
   // The checker's own quadrature of the sampled trajectory agrees with the stage's cost.
   EXPECT_NEAR(report.continuous_cost.total, c.total, 1e-3 * c.total);
 
-  std::ifstream in(dir + "golden.json");
+  std::ifstream in(kDir + "golden.json");
   ASSERT_TRUE(in.good());
   const nlohmann::json golden = nlohmann::json::parse(in);
   ASSERT_TRUE(golden.contains("smoothed_shadow_off"));
@@ -62,6 +69,29 @@ TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBot
   EXPECT_TRUE(near(c.total, g["total"])) << c.total;
   EXPECT_TRUE(near(c.tv, g["tv"])) << c.tv;
   EXPECT_TRUE(near(c.snv, g["snv"])) << c.snv;
+}
+
+// With the shadow on, round 0's chassis shades the target and the re-solve with the DDP's last
+// configuration fixed is locally infeasible (docs/smoothing.md): its restoration phase stalls
+// and is stopped then, well before the iteration cap (it used to run into it: 568 iterations,
+// about 9 s), and the outcome says both.
+TEST(SmoothingScenario, Analog1PaperWithTheShadowStopsAStalledRestoration) {
+  Problem p;
+  DdpOutcome ddp;
+  ASSERT_NO_FATAL_FAILURE(PlanAnalog1PaperDdp(&p, &ddp));
+
+  SmoothingControls sc = test::TestControls();
+  sc.threads = 2;
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, sc);
+  EXPECT_FALSE(out.success);
+  EXPECT_EQ(out.smoothed.solver.status, "Restoration_Stalled") << out.smoothed.solver.message;
+  const std::string& m = out.smoothed.solver.message;
+  EXPECT_NE(m.find("shades the target"), std::string::npos) << m;
+  EXPECT_NE(m.find("restoration phase stalled"), std::string::npos) << m;
+  EXPECT_EQ(out.stats.rounds, 2);
+  // Round 0 takes about 60 iterations; the stalled re-solve stops after its restoration phase
+  // made no progress for 50, far from round 0 + max_iter.
+  EXPECT_LT(out.stats.iterations, p.planner.smoothing.ipopt.max_iter);
 }
 
 }  // namespace

@@ -51,7 +51,9 @@ struct DdpResult {
 };
 
 struct SolverInfo {
-  std::string status;  ///< Ipopt's return status name, e.g. "Solve_Succeeded", or "disabled"
+  /// Ipopt's return status name, e.g. "Solve_Succeeded", or "disabled" (no smoothing) or
+  /// "Restoration_Stalled" (a round stopped as locally infeasible: docs/smoothing.md).
+  std::string status;
   int iterations = 0;
   std::string message;
 };

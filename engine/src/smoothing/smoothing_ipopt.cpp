@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <optional>
@@ -122,14 +123,15 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     run_->returned_point = true;
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode /*mode*/, Index iter, Number /*obj_value*/,
-                             Number /*inf_pr*/, Number /*inf_du*/, Number /*mu*/, Number /*d_norm*/,
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index iter, Number /*obj_value*/,
+                             Number inf_pr, Number /*inf_du*/, Number /*mu*/, Number /*d_norm*/,
                              Number /*regularization_size*/, Number /*alpha_du*/,
                              Number /*alpha_pr*/, Index /*ls_trials*/,
                              const Ipopt::IpoptData* /*ip_data*/,
                              Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     run_->iterations = iter;
     if (RequestedStop(options_, &run_->cancelled, &run_->time_limit)) return false;
+    if (RestorationStalled(mode, iter, inf_pr)) return false;
     if (options_.progress) {
       const double f = std::min(1.0, static_cast<double>(iter) / std::max(1, options_.max_iter));
       if (!options_.progress(f)) {
@@ -153,8 +155,32 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
+  // Tracks the restoration phase's best constraint violation (inf_pr, of the original problem)
+  // and the iteration it was reached; a phase that leaves restoration starts afresh next time.
+  bool RestorationStalled(Ipopt::AlgorithmMode mode, Index iter, Number inf_pr) {
+    if (options_.restoration_stall_iterations <= 0) return false;
+    if (mode != Ipopt::RestorationPhaseMode) {
+      in_restoration_ = false;
+      return false;
+    }
+    if (!in_restoration_ || inf_pr < resto_best_ * (1.0 - kRestorationProgress)) {
+      in_restoration_ = true;
+      resto_best_ = inf_pr;
+      resto_best_iter_ = iter;
+      return false;
+    }
+    resto_best_ = std::min(resto_best_, inf_pr);
+    if (iter - resto_best_iter_ < options_.restoration_stall_iterations) return false;
+    run_->restoration_stalled = true;
+    run_->restoration_violation = resto_best_;
+    return true;
+  }
+
   const SmoothingNlp& nlp_;
   const std::vector<double>& start_;
+  bool in_restoration_ = false;
+  double resto_best_ = 0.0;
+  Index resto_best_iter_ = 0;
   const IpoptRunOptions& options_;
   IpoptRun* run_;
   std::optional<FdHessian> hessian_;
@@ -285,6 +311,15 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     run.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     if (run.time_limit || run.cancelled) {
       run.message = StopMessage(run.cancelled);
+    } else if (run.restoration_stalled) {
+      run.status = "Restoration_Stalled";
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "Ipopt's restoration phase stalled: its constraint violation (best %.3g) fell "
+                    "by less than %g %% in %d iterations (locally infeasible near this start)",
+                    run.restoration_violation, 100.0 * kRestorationProgress,
+                    options.restoration_stall_iterations);
+      run.message = buf;
     } else if (!run.converged) {
       run.message = std::string("Ipopt did not converge: ") + run.status;
     }

@@ -28,6 +28,10 @@ struct IpoptRunOptions {
   std::function<bool(double)> progress;
   SmoothingHessian hessian = SmoothingHessian::kLimitedMemory;
   int print_level = 0;
+  /// Stop when Ipopt's restoration phase has not lowered the constraint violation by
+  /// kRestorationProgress (relative) for this many restoration iterations: the problem is then
+  /// locally infeasible near the start (status "Restoration_Stalled"). 0 = never.
+  int restoration_stall_iterations = 50;
   /// Warm start: the multipliers that go with the start point (sized for this NLP), or null
   /// for a cold start. Ipopt then starts close to the barrier path of the previous solve.
   const IpoptMultipliers* warm = nullptr;
@@ -41,11 +45,19 @@ inline const char* StopMessage(bool cancelled) {
   return cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit";
 }
 
+/// The relative drop of the constraint violation that counts as progress of the restoration
+/// phase (IpoptRunOptions::restoration_stall_iterations).
+inline constexpr double kRestorationProgress = 0.01;
+
 struct IpoptRun {
   bool returned_point = false;  ///< x holds Ipopt's last iterate
   bool converged = false;       ///< Solve_Succeeded or Solved_To_Acceptable_Level
   bool cancelled = false;
   bool time_limit = false;
+  /// Stopped because the restoration phase stalled (IpoptRunOptions); then
+  /// restoration_violation is the smallest constraint violation it reached (Ipopt's inf_pr).
+  bool restoration_stalled = false;
+  double restoration_violation = 0.0;
   std::string status;   ///< ApplicationReturnStatus name
   std::string message;  ///< a sentence for the result
   std::vector<double> x;
