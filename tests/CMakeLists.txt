@@ -85,3 +85,11 @@ add_subdirectory(viz)
 
 add_subdirectory(reliability)
 add_subdirectory(fuzz)
+
+# Style: every tracked C/C++ source is clang-format clean (skipped where clang-format is
+# missing). clang-tidy is the tidy preset's build (README, "Checks").
+find_program(OWB_CLANG_FORMAT clang-format)
+add_test(NAME style.clang_format
+  COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${OWB_CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/style/clang_format_check.cmake)
+set_tests_properties(style.clang_format PROPERTIES LABELS style SKIP_RETURN_CODE 77)
