@@ -148,6 +148,76 @@ TEST(RelaxMatchesReference, DenseWithoutBaseLimits) {
   EXPECT_GT(ExpectRelaxEqualsReference(p), 0);
 }
 
+// An exact tie between two source nodes where the higher-index one has the lower bound, so the
+// bounded visit meets it first: the tie must still go to the lower index, as in the reference.
+// Hand-made layers on TinyLine's lattice (Δx = 0.2 m, σ = 0.5 so that 1 − σ is exact, Δt = 1 s):
+// target pose T = (1, 0, 0) with one node at q = 0; source node 0 at (0, 0, 0), q = 0, best 1,
+// reaches T by a translation (cost 1 + ½·snv, which is also its bound); source node 1 at T itself
+// (a stay, snv = 0), q₀ = 0.5, best chosen so that its cost ½·0.25 higher lands on the same bits.
+// A bound test that skipped ties (>= instead of >) would return node 1.
+TEST(RelaxBound, ExactTieGoesToTheLowerSourceNodeWhateverTheVisitOrder) {
+  Problem p = test::TinyLine({0.0, 1.0});
+  p.planner.sigma = 0.5;
+  const Lattice lattice = MakeLattice(p);
+  const IntervalRules rules = MakeIntervalRules(p, 1);
+  ASSERT_EQ(rules.dt, 1.0);
+  const Stencil stencil = BuildStencil(lattice, MakeBaseRules(p), rules.dt);
+  double snv = -1.0;
+  for (const StencilEntry& en : stencil.into[0]) {
+    if (en.dk == 1 && en.dl == 0 && en.m_src == 0) snv = en.snv;
+  }
+  ASSERT_GT(snv, 0.0) << "no translation (1, 0) into heading 0 in the stencil";
+  ASSERT_GE(rules.v_lim[0], 0.5);
+
+  const auto make_poses = [&](const std::vector<LatticePose>& poses, Layer* layer) {
+    for (const LatticePose& lp : poses) {
+      layer->poses.lattice.push_back(lp);
+      layer->poses.x.push_back(lattice.X(lp.k));
+      layer->poses.y.push_back(lattice.Y(lp.l));
+      layer->poses.h.push_back(lattice.Heading(lp.m));
+      layer->poses.first.push_back(static_cast<std::int32_t>(layer->poses.first.size()));
+    }
+    layer->poses.first.push_back(static_cast<std::int32_t>(poses.size()));  // one node per pose
+    layer->Resize(static_cast<int>(poses.size()));
+    for (int n = 0; n < layer->size(); ++n) {
+      layer->pose[n] = n;
+      layer->branch[n] = 0;
+      for (int j = 0; j < kern::kArmDof; ++j) layer->q[j][n] = 0.0;
+      layer->node_cost[n] = 0.0;
+    }
+  };
+  Layer src;
+  src.waypoint = 0;
+  make_poses({{0, 0, 0}, {1, 0, 0}}, &src);
+  src.q[0][1] = 0.5;
+  const double w = 1.0 - p.planner.sigma;
+  const double c0 = 1.0 + w * (0.0 * 1.0 + snv);  // the pair cost of node 0, as Relax adds it
+  src.best[0] = 1.0;
+  src.best[1] = c0 - w * 0.25;
+  ASSERT_EQ(src.best[1] + w * (0.25 * 1.0 + 0.0), c0) << "the construction must tie exactly";
+  ASSERT_LT(src.best[1], c0) << "node 1's bound must be the lower one";
+
+  Layer dst;
+  dst.waypoint = 1;
+  make_poses({{1, 0, 0}}, &dst);
+  Layer reference = dst;
+
+  PoseGrid grid;
+  grid.Build(src.poses, lattice.n_headings);
+  const NodeChecks checks(p);
+  const Executor serial(1);
+  const StopToken stop(nullptr, std::nullopt);
+  RelaxScratch scratch;
+  const RelaxStats st = Relax(rules, stencil, src, grid, checks, serial, stop, &scratch, &dst);
+  const RelaxStats rs = RelaxReference(rules, src, checks, &reference);
+  EXPECT_EQ(st.transitions, 2);
+  EXPECT_EQ(rs.transitions, 2);
+  EXPECT_EQ(reference.pred[0], 0);
+  EXPECT_EQ(dst.pred[0], 0);
+  EXPECT_EQ(dst.best[0], c0);
+  ExpectSameNodes(dst, reference, 1);
+}
+
 // The candidate enumeration (headings marked per cell, read out in order) equals the plain
 // one: every heading's annulus cells, sorted by (k, l, m).
 TEST(EnumerateCandidates, EqualsSortedPerHeadingAnnuli) {
