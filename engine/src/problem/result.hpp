@@ -111,8 +111,10 @@ struct PhaseTimes {
 struct Stats {
   int threads = 1;
   PhaseTimes time_s;
-  std::int64_t nodes = 0;        ///< feasible nodes over all layers
-  std::int64_t transitions = 0;  ///< (source, target) pairs evaluated by the relaxation
+  std::int64_t nodes = 0;  ///< feasible nodes over all layers
+  /// (reachable source node, target node) pairs of the admitted pose pairs, each decided by the
+  /// relaxation by a pair test or by its exact cost bound (docs/ddp.md, "fifth round")
+  std::int64_t transitions = 0;
   std::int64_t narrow_phase_calls = 0;
 };
 
