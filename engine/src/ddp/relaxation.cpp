@@ -90,15 +90,19 @@ struct PairLimits {
   }
 };
 
+// The lower bound of every pair cost from + w·(|Δq|²/Δt + snv) below, from a source cost `from`:
+// the same expression with |Δq|²/Δt = 0, so it is a bound in floating point too (monotone
+// rounding).
+double PairBound(const PairLimits& lim, double from, double snv) { return from + lim.w_snv * snv; }
+
 // One source node (joint values qs, velocities qds) against every node of the target pose.
-// With kBound, a target node whose best already costs less than the bound of every pair from
-// this source node (from + w·snv, see Relax) is not tested.
+// With kBound, a target node whose best already costs less than `bound` (PairBound of this
+// source node and move) is not tested.
 template <bool kVelocity, bool kAcceleration, bool kBound>
-void RelaxSourceNode(const PairLimits& lim, int s, double from,
+void RelaxSourceNode(const PairLimits& lim, int s, double from, double bound,
                      const std::array<double, kern::kArmDof>& qs,
                      const std::array<double, kern::kArmDof>& qds, const TargetBlock& tb,
                      const PairBase& base, TargetBest* best, std::int64_t* bounded) {
-  const double bound = from + lim.w_snv * base.snv;
   for (int n = 0; n < tb.count; ++n) {
     if (kBound && bound > best->cost[n]) {
       ++*bounded;
@@ -149,7 +153,8 @@ std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, c
     const double from = src.best[s];
     if (from == kUnreachable) continue;
     evaluated += tb.count;
-    if (kBound && from + lim.w_snv * base.snv > worst) {
+    const double bound = PairBound(lim, from, base.snv);
+    if (kBound && bound > worst) {
       *bounded += tb.count;
       continue;
     }
@@ -163,13 +168,14 @@ std::int64_t RelaxPosePair(const PairLimits& lim, const std::uint8_t* implied, c
     std::array<double, kern::kArmDof> qds{};
     for (int j = 0; j < kern::kArmDof; ++j) qs[j] = src.q[j][s];
     if (kVelocity && kAcceleration && implied != nullptr && implied[s] != 0) {
-      RelaxSourceNode<kVelocity, false, kBound>(lim, s, from, qs, qds, tb, base, best, bounded);
+      RelaxSourceNode<kVelocity, false, kBound>(lim, s, from, bound, qs, qds, tb, base, best,
+                                                bounded);
       continue;
     }
     if constexpr (kAcceleration) {
       for (int j = 0; j < kern::kArmDof; ++j) qds[j] = src.qd[j][s];
     }
-    RelaxSourceNode<kVelocity, kAcceleration, kBound>(lim, s, from, qs, qds, tb, base, best,
+    RelaxSourceNode<kVelocity, kAcceleration, kBound>(lim, s, from, bound, qs, qds, tb, base, best,
                                                       bounded);
   }
   return evaluated;
@@ -247,7 +253,6 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
   TargetBlock tb;
   tb.Load(dst, tp);
   std::int64_t evaluated = 0;
-  std::int64_t bounded = 0;  // stays 0: this kernel has no bound
   const LatticePose& t = dst.poses.lattice[tp];
   for (int sp = 0; sp < src.poses.size(); ++sp) {
     const LatticePose& f = src.poses.lattice[sp];
@@ -262,7 +267,8 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
     if (!mv.admissible) continue;
     if (!PairAllowed(r, checks, src, sp, dst, tp, mv.kind)) continue;
     const PairBase pb{mv.snv, mv.path_length / r.dt, mv.dh / r.dt, mv.kind};
-    evaluated += kernel(lim, nullptr, src, sp, tb, pb, kUnreachable, best, &bounded);
+    // No bound here: `worst` and the bound counter are not used.
+    evaluated += kernel(lim, nullptr, src, sp, tb, pb, kUnreachable, best, nullptr);
   }
   return evaluated;
 }
@@ -354,9 +360,8 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
           if (en.path_length >= check_from &&
               !PairAllowed(rules, checks, src, sp, *dst, tp, en.kind))
             continue;
-          // Every pair of this pose pair costs from_s + w·(|Δq|²/Δt + snv) >= this in floating
-          // point too (rounding is monotone and |Δq|²/Δt >= 0).
-          cand.push_back({from + lim.w_snv * en.snv, sp, static_cast<std::int32_t>(i)});
+          // Every pair of this pose pair costs at least this (from is the pose's cheapest node).
+          cand.push_back({PairBound(lim, from, en.snv), sp, static_cast<std::int32_t>(i)});
         }
         // Cheapest bound first: once a bound exceeds every target node's best, no later source
         // pose can improve (or tie) any of them. The order does not change the result: ties go

@@ -178,12 +178,13 @@ class SmoothingTnlp final : public Ipopt::TNLP {
 
   const SmoothingNlp& nlp_;
   const std::vector<double>& start_;
-  bool in_restoration_ = false;
-  double resto_best_ = 0.0;
-  Index resto_best_iter_ = 0;
   const IpoptRunOptions& options_;
   IpoptRun* run_;
   std::optional<FdHessian> hessian_;
+  // RestorationStalled's state.
+  bool in_restoration_ = false;
+  double resto_best_ = 0.0;
+  Index resto_best_iter_ = 0;
 };
 
 }  // namespace
