@@ -16,6 +16,7 @@
 #include <fstream>
 
 #include "cost/trajectory_cost.hpp"
+#include "smoothing/smoothing_ipopt.hpp"
 #include "smoothing/smoothing_nlp.hpp"
 #include "smoothing/smoothing_validate.hpp"
 #include "smoothing_fixture.hpp"
@@ -78,6 +79,50 @@ TEST(Smoothing, PerturbedFeasibleSeedCostsNoMore) {
   EXPECT_LE(out.smoothed.cost_continuous.total, LinearContinuousCost(p, seed.trajectory).total);
   // Both terms of the paper's result fall here too: the base no longer jerks back and forth.
   EXPECT_LT(out.smoothed.cost_continuous.snv, out.seed_cost.snv);
+}
+
+// The NLP of the shadow fallback (SmoothingGeometry::fix_last, used when a rover body shades
+// the target): the last waypoint's configuration stays the seed's, which the DDP checked, while
+// the rest is optimised to a trajectory that passes the validation and costs no more.
+TEST(Smoothing, FixLastKeepsTheSeedsLastConfigurationAndOptimisesTheRest) {
+  constexpr int kN = 10;
+  const Problem p = test::LineProblem(kN);
+  std::vector<BasePose2> bases = test::LineBases(kN);
+  for (int i = 1; i < kN; ++i) bases[i].x += 0.03 * std::sin(1.3 * i);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, bases, &seed));
+  SmoothingGeometry g;
+  g.fix_last = true;
+  g.elastic_tcp = 10.0;
+  const SmoothingNlp nlp(p, seed, g);
+  SmoothingGeometry free_g = g;
+  free_g.fix_last = false;
+  const SmoothingNlp free_end(p, seed, free_g);
+  // The last waypoint's pose and q3 rows are constants with its configuration fixed.
+  EXPECT_EQ(nlp.ConstraintCount(), free_end.ConstraintCount() - 7);
+
+  const IpoptRun run = RunIpopt(nlp, nlp.StartPoint(), IpoptRunOptions{});
+  ASSERT_TRUE(run.converged) << run.status << ": " << run.message;
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_EQ(run.x[3 * (kN - 1) + r], nlp.StartPoint()[3 * (kN - 1) + r]) << "base " << r;
+  }
+  Q q_end{};
+  nlp.Sample(run.x.data(), kN - 1, p.task.waypoints.back().t, &q_end, nullptr, nullptr);
+  for (int a = 0; a < kDof; ++a) EXPECT_NEAR(q_end[a], seed.trajectory.q.back()[a], 1e-12) << a;
+
+  const ValidationReport report = ValidateSmoothed(p, nlp, run.x, g);
+  EXPECT_TRUE(report.violations.empty())
+      << report.violations.front().constraint << ": " << report.violations.front().detail;
+  EXPECT_LE(nlp.Penalty(run.x.data()), 1e-6);
+  const Cost seed_cost = LinearContinuousCost(p, seed.trajectory);
+  const Cost smoothed = nlp.CostParts(run.x.data());
+  EXPECT_LT(smoothed.total, seed_cost.total);
+  // Something other than the end moved: the interior base poses are optimised.
+  double moved = 0.0;
+  for (std::size_t i = 1; i + 1 < bases.size(); ++i) {
+    moved = std::max(moved, std::abs(run.x[3 * i] - bases[i].x));
+  }
+  EXPECT_GT(moved, 1e-4);
 }
 
 TEST(Smoothing, ArcModel) {
