@@ -82,11 +82,17 @@ TEST(SmoothingScenario, Analog1PaperWithTheShadowStopsAStalledRestoration) {
 
   SmoothingControls sc = test::TestControls();
   sc.threads = 2;
+  // About 250 Ipopt iterations: 17 s alone on a slow host, over 60 s beside a parallel build.
+  // The guard limit must not decide this test's outcome.
+  sc.time_limit_s *= 5.0;
   const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, sc);
   EXPECT_FALSE(out.success);
   EXPECT_EQ(out.smoothed.solver.status, "Restoration_Stalled") << out.smoothed.solver.message;
   const std::string& m = out.smoothed.solver.message;
   EXPECT_NE(m.find("shades the target"), std::string::npos) << m;
+  // The message names the body in the ray (round 0's chassis, about 0.2 m deep).
+  EXPECT_NE(m.find("(chassis 0."), std::string::npos) << m;
+  EXPECT_NE(m.find(" m inside the ray"), std::string::npos) << m;
   EXPECT_NE(m.find("restoration phase stalled"), std::string::npos) << m;
   EXPECT_EQ(out.stats.rounds, 2);
   // Round 0 takes about 60 iterations; the stalled re-solve stops after its restoration phase

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <string>
 
 #include "collision/collision_model.hpp"
 #include "forbidden/forbidden_map.hpp"
@@ -228,7 +229,19 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
     if (!geometry.collision->ArmShadowFree(pts.p_W, cdata.get()) ||
         !geometry.collision->RoverShadowFree(pts.X_WB, cdata.get())) {
       report.shadow_failed = true;
-      out.Add("shadow", wps[n - 1].t, 0.0, 0.0, "the robot shades the target at the last waypoint");
+      // Name the bodies in the ray, with the deepest penetration as the value (for the message;
+      // the verdict is the exact test above).
+      std::string& bodies = report.shadow_bodies;
+      for (const int body : geometry.collision->ShadowBodies()) {
+        PairDistance d;
+        geometry.collision->ShadowSignedDistance(body, pts.X_WB, pts.p_W, cdata.get(), &d);
+        if (d.distance > 0.0) continue;
+        bodies += (bodies.empty() ? "" : ", ") + robot.bodies[body].name;
+        report.shadow_depth = std::max(report.shadow_depth, -d.distance);
+      }
+      out.Add("shadow", wps[n - 1].t, report.shadow_depth, 0.0,
+              "the robot shades the target at the last waypoint" +
+                  (bodies.empty() ? std::string() : ": " + bodies + " in the ray"));
     }
   }
   report.missing_collision.assign(add_c.begin(), add_c.end());

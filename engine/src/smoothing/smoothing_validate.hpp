@@ -4,6 +4,7 @@
 // (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "problem/problem.hpp"
@@ -22,6 +23,10 @@ struct ValidationReport {
   std::vector<GeometryRowSpec> missing_collision;
   std::vector<GeometryRowSpec> missing_forbidden;
   bool shadow_failed = false;  ///< the last waypoint's configuration casts a shadow
+  /// With shadow_failed: the bodies that touch the ray ("chassis, wheel_fl") and the deepest
+  /// one's penetration, m (empty and 0 when only the exact test saw the contact).
+  std::string shadow_bodies;
+  double shadow_depth = 0.0;
 };
 
 /// Checks the trajectory x of `nlp`. `geometry` names the collision model and forbidden map
