@@ -83,7 +83,7 @@ TEST(Smoothing, PerturbedFeasibleSeedCostsNoMore) {
 
 // The NLP of the shadow fallback (SmoothingGeometry::fix_last, used when a rover body shades
 // the target): the last waypoint's configuration stays the seed's, which the DDP checked, while
-// the rest is optimised to a trajectory that passes the validation and costs no more.
+// the rest is optimised to a trajectory that passes the validation and costs less.
 TEST(Smoothing, FixLastKeepsTheSeedsLastConfigurationAndOptimisesTheRest) {
   constexpr int kN = 10;
   const Problem p = test::LineProblem(kN);

@@ -9,7 +9,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -26,14 +25,6 @@ namespace owb {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// "chassis 0.213 m inside the ray, " for a validation that found the target shaded.
-std::string ShadowDetail(const ValidationReport& r) {
-  if (r.shadow_bodies.empty()) return "";
-  char depth[32];
-  std::snprintf(depth, sizeof depth, "%.3f", r.shadow_depth);
-  return r.shadow_bodies + " " + depth + " m inside the ray, ";
-}
 
 constexpr int kMaxRounds = 4;                  // solve rounds adding geometry rows
 constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
@@ -263,8 +254,10 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     if (report.shadow_failed && !geometry.fix_last) {
       // The arm bodies have shadow rows, so a rover body shades the target: fix the last
       // configuration to the seed's, which the DDP checked, and solve again from the seed.
-      history += "round " + std::to_string(round) + " shades the target (" + ShadowDetail(report) +
-                 "cost " + std::to_string(nlp->CostParts(x.data()).total) +
+      const std::string phrase = ShadowPhrase(report);
+      history += "round " + std::to_string(round) + " shades the target (" +
+                 (phrase.empty() ? "" : phrase + ", ") + "cost " +
+                 std::to_string(nlp->CostParts(x.data()).total) +
                  "), re-solved with the seed's last configuration fixed; ";
       geometry.fix_last = true;
       changed = true;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <string>
@@ -44,6 +45,13 @@ class Collector {
 };
 
 }  // namespace
+
+std::string ShadowPhrase(const ValidationReport& report) {
+  if (report.shadow_bodies.empty()) return "";
+  char depth[32];
+  std::snprintf(depth, sizeof depth, "%.3f", report.shadow_depth);
+  return report.shadow_bodies + " " + depth + " m inside the ray";
+}
 
 ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nlp,
                                   const std::vector<double>& xv,
@@ -239,9 +247,10 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         bodies += (bodies.empty() ? "" : ", ") + robot.bodies[body].name;
         report.shadow_depth = std::max(report.shadow_depth, -d.distance);
       }
+      const std::string phrase = ShadowPhrase(report);
       out.Add("shadow", wps[n - 1].t, report.shadow_depth, 0.0,
               "the robot shades the target at the last waypoint" +
-                  (bodies.empty() ? std::string() : ": " + bodies + " in the ray"));
+                  (phrase.empty() ? std::string() : ": " + phrase));
     }
   }
   report.missing_collision.assign(add_c.begin(), add_c.end());

@@ -29,6 +29,9 @@ struct ValidationReport {
   double shadow_depth = 0.0;
 };
 
+/// "chassis 0.200 m inside the ray" for a report with shadow_bodies, else "".
+std::string ShadowPhrase(const ValidationReport& report);
+
 /// Checks the trajectory x of `nlp`. `geometry` names the collision model and forbidden map
 /// (either may be null when the constraint is off or absent) and the rows the NLP had.
 ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nlp,
