@@ -286,6 +286,10 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     o.SetStringValue("hessian_approximation", options.hessian == SmoothingHessian::kLimitedMemory
                                                   ? "limited-memory"
                                                   : "exact");
+    // L-BFGS's low-rank term as extra rows of the one KKT factorisation instead of the
+    // Sherman–Morrison update (two back-solves per stored pair every iteration): analog1_paper
+    // 0.81× the smoothing time, the same iterations and cost (docs/smoothing.md, 2026-12-19).
+    o.SetStringValue("limited_memory_aug_solver", "extended");
     if (options.warm != nullptr) {
       // Start on the previous solve's barrier path: keep the point and its multipliers where
       // they are instead of pushing them into the interior.
