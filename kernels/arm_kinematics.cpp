@@ -41,16 +41,20 @@ Matrix3d RotY(double c, double s) {
   return r;
 }
 
-bool Within(double v, double lo, double hi) {
-  // problem.md: v meets a limit L when v ≤ L·(1 + 1e-9) + 1e-12 (and symmetrically below).
-  return v >= lo - (std::abs(lo) * 1e-9 + 1e-12) && v <= hi + (std::abs(hi) * 1e-9 + 1e-12);
-}
+// √(x² + y²) for the IK's lengths and sines, all of order 1 or far above 1e-150: std::hypot's
+// overflow and underflow care is not needed here, and it costs several times the square root.
+double Norm2(double x, double y) { return std::sqrt(x * x + y * y); }
 
 }  // namespace
 
 double WrapAngle(double a) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  // Within a quarter turn beyond ±π... ±2.5π (the IK's q5 + π, q7 + π): a ∓ 2π is exact
+  // (Sterbenz: a and 2π within a factor of 2) and is what std::remainder returns there (the
+  // nearest multiple of 2π is ±2π, or 0 at a = -π, which the branch below turns into π too).
+  if (a > kPi && a < 2.5 * kPi) return a - kTwoPi;
+  if (a <= -kPi && a > -2.5 * kPi) return a + kTwoPi;
   if (a > kPi || a <= -kPi) {
     a = std::remainder(a, kTwoPi);  // in [-π, π]
     if (a <= -kPi) a += kTwoPi;
@@ -58,22 +62,52 @@ double WrapAngle(double a) {
   return a;
 }
 
-bool WithinLimits(const SrsArm& arm, const ArmQ& q, double margin) {
+JointBox::JointBox(const SrsArm& arm, double margin) {
   for (int j = 0; j < kArmDof; ++j) {
-    if (!Within(q[j], arm.q_min[j] + margin, arm.q_max[j] - margin)) return false;
+    // problem.md: v meets a limit L when v ≤ L·(1 + 1e-9) + 1e-12 (and symmetrically below).
+    const double l = arm.q_min[j] + margin;
+    const double h = arm.q_max[j] - margin;
+    lo[j] = l - (std::abs(l) * 1e-9 + 1e-12);
+    hi[j] = h + (std::abs(h) * 1e-9 + 1e-12);
   }
-  return true;
 }
+
+bool WithinLimits(const SrsArm& arm, const ArmQ& q, double margin) {
+  return JointBox(arm, margin).Contains(q);
+}
+
+namespace {
+
+// a · Rz(c, s) and a · Ry(c, s) with the zeros of the elementary rotation left out: the same
+// sums as the full 3×3 product, term by term in the same order, without the terms that are
+// exactly zero (x + 0·y = x), so the result is the full product's (tests compare them).
+Matrix3d TimesRotZ(const Matrix3d& a, double c, double s) {
+  Matrix3d r;
+  r.col(0) = a.col(0) * c + a.col(1) * s;
+  r.col(1) = a.col(0) * -s + a.col(1) * c;
+  r.col(2) = a.col(2);
+  return r;
+}
+
+Matrix3d TimesRotY(const Matrix3d& a, double c, double s) {
+  Matrix3d r;
+  r.col(0) = a.col(0) * c + a.col(2) * -s;
+  r.col(1) = a.col(1);
+  r.col(2) = a.col(0) * s + a.col(2) * c;
+  return r;
+}
+
+}  // namespace
 
 void CompactFrames(const ArmQ& q, std::array<Matrix3d, kArmDof>* out) {
   auto& r = *out;
   r[0] = RotZ(std::cos(q[0]), std::sin(q[0]));
-  r[1] = r[0] * RotY(std::cos(q[1]), std::sin(q[1]));
-  r[2] = r[1] * RotZ(std::cos(q[2]), std::sin(q[2]));
-  r[3] = r[2] * RotY(std::cos(q[3]), -std::sin(q[3]));
-  r[4] = r[3] * RotZ(std::cos(q[4]), std::sin(q[4]));
-  r[5] = r[4] * RotY(std::cos(q[5]), std::sin(q[5]));
-  r[6] = r[5] * RotZ(std::cos(q[6]), std::sin(q[6]));
+  r[1] = TimesRotY(r[0], std::cos(q[1]), std::sin(q[1]));
+  r[2] = TimesRotZ(r[1], std::cos(q[2]), std::sin(q[2]));
+  r[3] = TimesRotY(r[2], std::cos(q[3]), -std::sin(q[3]));
+  r[4] = TimesRotZ(r[3], std::cos(q[4]), std::sin(q[4]));
+  r[5] = TimesRotY(r[4], std::cos(q[5]), std::sin(q[5]));
+  r[6] = TimesRotZ(r[5], std::cos(q[6]), std::sin(q[6]));
 }
 
 void ForwardSkeleton(const SrsArm& arm, const ArmQ& q, ArmSkeleton* out) {
@@ -119,16 +153,18 @@ int SolveIkFixedQ3(const SrsArm& arm, const Matrix3d& R_MF, const Vector3d& p_MF
   const double s4_abs = std::sqrt(std::max(0.0, 1.0 - c4 * c4));
   const int n_q4 = s4_abs < kSingularRootSine ? 1 : 2;
 
+  const JointBox box(arm, 0.0);  // once per reachable pose, not once per solution
   const double c3 = std::cos(q3);
   const double s3 = std::sin(q3);
   const Matrix3d R_23 = RotZ(c3, s3);
-  const double horizontal = std::hypot(s.x(), s.y());
+  const double horizontal = Norm2(s.x(), s.y());
+  const double q4_abs = std::atan2(s4_abs, c4);  // atan2(-y, x) = -atan2(y, x) exactly
 
   for (int i4 = 0; i4 < n_q4; ++i4) {
     const double s4 = n_q4 == 1 ? 0.0 : (i4 == 0 ? s4_abs : -s4_abs);
-    const double q4 = std::atan2(s4, c4);
+    const double q4 = n_q4 == 1 ? std::atan2(0.0, c4) : (i4 == 0 ? q4_abs : -q4_abs);
     const Vector3d v(-d5 * s4 * c3, -d5 * s4 * s3, d3 + d5 * c4);
-    const double rho = std::hypot(v.x(), v.z());
+    const double rho = Norm2(v.x(), v.z());
     if (rho < kAxisDistance) continue;  // wrist folded onto the shoulder: no isolated solution
     const double c_phi = v.z() / rho;
     const double s_phi = v.x() / rho;
@@ -143,7 +179,7 @@ int SolveIkFixedQ3(const SrsArm& arm, const Matrix3d& R_MF, const Vector3d& p_MF
       // q2 = ψ - φ with cos ψ = κ, sin ψ = s_psi.
       double c2 = kappa * c_phi + s_psi * s_phi;
       double s2 = s_psi * c_phi - kappa * s_phi;
-      const double n2 = std::hypot(c2, s2);
+      const double n2 = Norm2(c2, s2);
       c2 /= n2;
       s2 /= n2;
       const double a = c2 * v.x() + s2 * v.z();
@@ -158,7 +194,7 @@ int SolveIkFixedQ3(const SrsArm& arm, const Matrix3d& R_MF, const Vector3d& p_MF
       } else {
         c1 = a * s.x() + b * s.y();
         s1 = a * s.y() - b * s.x();
-        const double n1 = std::hypot(c1, s1);
+        const double n1 = Norm2(c1, s1);
         c1 /= n1;
         s1 /= n1;
         q1 = std::atan2(s1, c1);
@@ -166,11 +202,11 @@ int SolveIkFixedQ3(const SrsArm& arm, const Matrix3d& R_MF, const Vector3d& p_MF
       const double q2 = std::atan2(s2, c2);
       const Matrix3d R_04 = RotZ(c1, s1) * RotY(c2, s2) * R_23 * RotY(c4, -s4);
       const Matrix3d M = R_04.transpose() * R_MF;
-      const double s6_abs = std::hypot(M(0, 2), M(1, 2));
+      const double s6_abs = Norm2(M(0, 2), M(1, 2));
 
       auto emit = [&](double q5, double q6, double q7, bool q6_negative) {
         ArmQ q = {q1, q2, q3, q4, WrapAngle(q5), q6, WrapAngle(q7)};
-        if (filter_limits && !WithinLimits(arm, q)) return;
+        if (filter_limits && !box.Contains(q)) return;
         const int k = out->count++;
         out->q[k] = q;
         out->branch[k] = BranchId(i4 == 1, i2 == 1, q6_negative);

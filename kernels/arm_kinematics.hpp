@@ -72,8 +72,23 @@ constexpr std::uint8_t BranchId(bool q4_negative, bool second_q2_root, bool q6_n
                                    (q6_negative ? 1 : 0));
 }
 
+/// The joint position limits [q_min + margin, q_max - margin] (rad) widened by the comparison
+/// rule of problem.md (v ≤ L·(1 + 1e-9) + 1e-12 on each side), computed once for many tests.
+struct JointBox {
+  ArmQ lo{};
+  ArmQ hi{};
+  JointBox(const SrsArm& arm, double margin);
+  [[nodiscard]] bool Contains(const ArmQ& q) const {
+    for (int j = 0; j < kArmDof; ++j) {
+      if (!(q[j] >= lo[j] && q[j] <= hi[j])) return false;
+    }
+    return true;
+  }
+};
+
 /// True when q lies within [q_min, q_max] with the comparison rule of problem.md
-/// (v ≤ L·(1 + 1e-9) + 1e-12 on each side), shrunk by `margin` (rad).
+/// (v ≤ L·(1 + 1e-9) + 1e-12 on each side), shrunk by `margin` (rad). JointBox(arm,
+/// margin).Contains(q), for one test.
 bool WithinLimits(const SrsArm& arm, const ArmQ& q, double margin = 0.0);
 
 /// Closed-form IK of the flange pose (R_MF, p_MF) in the mount frame with q3 fixed. Returns

@@ -2,7 +2,10 @@
 // the URDF joint origins of iiwa14.xacro; the TCP Jacobian against finite differences.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
+#include <vector>
 
 #include "kernels/arm_kinematics.hpp"
 #include "kernels/urdf_chain.hpp"
@@ -65,6 +68,73 @@ TEST(ArmFk, FlangeAndJointCentresMatchUrdfChain) {
     ASSERT_LT((links[2].translation() - sk.p_MS).norm(), 1e-12);
     ASSERT_LT((links[4].translation() - sk.p_ME).norm(), 1e-12);
     ASSERT_LT((links[6].translation() - sk.p_MW).norm(), 1e-12);
+  }
+}
+
+// CompactFrames multiplies by the elementary rotations without their zero terms; that must be
+// the full 3×3 product bit for bit (the same terms in the same order), over the whole joint
+// range and beyond it.
+TEST(ArmFk, CompactFramesAreTheFullRotationProductsBitForBit) {
+  auto rz = [](double a) {
+    Eigen::Matrix3d r;
+    r << std::cos(a), -std::sin(a), 0.0, std::sin(a), std::cos(a), 0.0, 0.0, 0.0, 1.0;
+    return r;
+  };
+  auto ry = [](double c, double s) {
+    Eigen::Matrix3d r;
+    r << c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c;
+    return r;
+  };
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-4.0, 4.0);
+  for (int trial = 0; trial < 5000; ++trial) {
+    kern::ArmQ q;
+    for (double& v : q) v = u(rng);
+    if (trial == 0) q.fill(0.0);
+    std::array<Eigen::Matrix3d, kern::kArmDof> want;
+    want[0] = rz(q[0]);
+    want[1] = want[0] * ry(std::cos(q[1]), std::sin(q[1]));
+    want[2] = want[1] * rz(q[2]);
+    want[3] = want[2] * ry(std::cos(q[3]), -std::sin(q[3]));
+    want[4] = want[3] * rz(q[4]);
+    want[5] = want[4] * ry(std::cos(q[5]), std::sin(q[5]));
+    want[6] = want[5] * rz(q[6]);
+    std::array<Eigen::Matrix3d, kern::kArmDof> got;
+    kern::CompactFrames(q, &got);
+    for (int k = 0; k < kern::kArmDof; ++k) {
+      for (int e = 0; e < 9; ++e) {
+        // == treats -0 and +0 alike: a zero term dropped may flip the sign of an exact zero.
+        ASSERT_EQ(got[k].data()[e], want[k].data()[e]) << "trial " << trial << " frame " << k;
+      }
+    }
+  }
+}
+
+// WrapAngle's shortcut for one turn off must return what std::remainder gives, bit for bit.
+TEST(ArmFk, WrapAngleMatchesTheRemainderRule) {
+  auto reference = [](double a) {
+    constexpr double kPi = std::numbers::pi;
+    if (a > kPi || a <= -kPi) {
+      a = std::remainder(a, 2.0 * kPi);
+      if (a <= -kPi) a += 2.0 * kPi;
+    }
+    return a;
+  };
+  std::vector<double> a;
+  constexpr double kPi = std::numbers::pi;
+  for (const double m : {1.0, 2.0, 2.5, 3.0, 4.0}) {
+    for (const double sign : {1.0, -1.0}) {
+      const double v = sign * m * kPi;
+      a.insert(a.end(), {v, std::nextafter(v, 0.0), std::nextafter(v, 10.0 * v)});
+    }
+  }
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-12.0, 12.0);
+  for (int i = 0; i < 200000; ++i) a.push_back(u(rng));
+  for (const double v : a) {
+    const double got = kern::WrapAngle(v);
+    ASSERT_EQ(got, reference(v)) << std::hexfloat << v;
+    ASSERT_TRUE(got > -kPi && got <= kPi) << std::hexfloat << v;
   }
 }
 

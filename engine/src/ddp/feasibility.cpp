@@ -91,7 +91,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
   const RobotModel& robot = problem.robot;
   const kern::SrsArm arm = robot.Arm();
   const ConstraintSwitches& on = problem.planner.constraints;
-  const double margin = problem.planner.joint_limit_margin;
+  const kern::JointBox limits(arm, problem.planner.joint_limit_margin);
   const double sigma = problem.planner.sigma;
   const bool shadow = spec.last && checks.shadow_active();
   const Eigen::Isometry3d X_BM = robot.X_BM;
@@ -117,7 +117,7 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
       for (int k = 0; k < n; ++k) {
         kern::ArmQ q;
         for (int j = 0; j < kern::kArmDof; ++j) q[j] = s->q[j][base + k];
-        alive[k] = !on.joint_limits || kern::WithinLimits(arm, q, margin);
+        alive[k] = !on.joint_limits || limits.Contains(q);
         if (alive[k]) {
           ++n_alive;
         } else {
