@@ -95,6 +95,22 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
   const double sigma = problem.planner.sigma;
   const bool shadow = spec.last && checks.shadow_active();
   const Eigen::Isometry3d X_BM = robot.X_BM;
+  const Eigen::Vector3d p_MS(0.0, 0.0, arm.d_bs);
+  constexpr int kMount = static_cast<int>(ArmPoint::kMount);
+  constexpr int kShoulder = static_cast<int>(ArmPoint::kShoulder);
+  constexpr int kElbow = static_cast<int>(ArmPoint::kElbow);
+  constexpr int kWrist = static_cast<int>(ArmPoint::kWrist);
+  constexpr int kFlange = static_cast<int>(ArmPoint::kFlange);
+  constexpr int kTcp = static_cast<int>(ArmPoint::kTcp);
+  // The waypoint's wrist centre, flange and TCP in W (the IK's input, SolveLayerIk).
+  std::array<Eigen::Vector3d, kArmPointCount> task_W{};
+  {
+    const Waypoint& wp = problem.task.waypoints[spec.waypoint];
+    const Eigen::Matrix3d R_WF = wp.quat.normalized().toRotationMatrix();
+    task_W[kFlange] = wp.p - robot.tool_length * R_WF.col(2);
+    task_W[kWrist] = task_W[kFlange] - arm.d_wf * R_WF.col(2);
+    task_W[kTcp] = wp.p;
+  }
 
   s->verdicts.Begin(s->candidates, exec);
   exec.For(0, static_cast<int>(s->candidates.size()), kPoseGrain, [&](int b, int e, int slot) {
@@ -131,23 +147,31 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
         counts[kForbidden] += n_alive;
         continue;
       }
+      // The wrist centre, flange and TCP of every node of the pose are the waypoint's (its IK
+      // solutions reach it), so only the elbow differs between the nodes: it needs q1 and q2.
+      // FK of the whole chain would reproduce the same points to rounding (≈ 1e-16 m).
       const Eigen::Isometry3d X_WB = BasePose(s->x[p], s->y[p], s->h[p]);
       const Eigen::Isometry3d X_WM = X_WB * X_BM;
+      const Eigen::Isometry3d X_BW = X_WB.inverse(Eigen::Isometry);
+      std::array<Eigen::Vector3d, kArmPointCount> p_B;
+      std::array<Eigen::Vector3d, kArmPointCount> p_W;
+      p_B[kMount] = X_BM.translation();
+      p_B[kShoulder] = X_BM * p_MS;
+      p_W[kMount] = X_WM.translation();
+      p_W[kShoulder] = X_WM * p_MS;
+      for (const int a : {kWrist, kFlange, kTcp}) {
+        p_W[a] = task_W[a];
+        p_B[a] = X_BW * task_W[a];
+      }
       for (int k = 0; k < n; ++k) {
         if (!alive[k]) continue;
-        kern::ArmQ q;
-        for (int j = 0; j < kern::kArmDof; ++j) q[j] = s->q[j][base + k];
-        kern::ArmSkeleton sk;
-        kern::ForwardSkeleton(arm, q, &sk);
-        const Eigen::Vector3d p_MT = sk.p_MF + robot.tool_length * sk.R_MF.col(2);
-        const std::array<Eigen::Vector3d, 6> p_M = {
-            Eigen::Vector3d::Zero(), sk.p_MS, sk.p_ME, sk.p_MW, sk.p_MF, p_MT};
-        std::array<Eigen::Vector3d, 6> p_B;
-        std::array<Eigen::Vector3d, 6> p_W;
-        for (int a = 0; a < 6; ++a) {
-          p_B[a] = X_BM * p_M[a];
-          p_W[a] = X_WM * p_M[a];
-        }
+        const double q1 = s->q[0][base + k];
+        const double q2 = s->q[1][base + k];
+        const double s2 = std::sin(q2);
+        const Eigen::Vector3d p_ME =
+            p_MS + arm.d_se * Eigen::Vector3d(std::cos(q1) * s2, std::sin(q1) * s2, std::cos(q2));
+        p_B[kElbow] = X_BM * p_ME;
+        p_W[kElbow] = X_WM * p_ME;
         if (on.self_collision && checks.SelfCollides(p_B, data)) {
           ++counts[kSelf];
           continue;
