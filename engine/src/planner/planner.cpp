@@ -15,6 +15,19 @@
 namespace owb {
 namespace {
 
+// "tcp_position_between 0.02013 (limit 0.02) at t = 12.4 s (interval 13); 3 violations": the first
+// violation with its numbers, so that a user sees how far off and where without re-running.
+std::string ViolationPhrase(const CheckVerdict& v) {
+  if (v.violations.empty()) return "no violation listed";
+  const Violation& f = v.violations.front();
+  std::ostringstream o;
+  o.precision(6);
+  o << f.constraint << " " << f.value << " (limit " << f.limit << ") at t = " << f.t << " s";
+  if (!f.detail.empty()) o << " (" << f.detail << ")";
+  if (v.violations.size() > 1) o << "; " << v.violations.size() << " violations";
+  return o.str();
+}
+
 using Clock = std::chrono::steady_clock;
 
 std::string MemoryMessage(const LatticeEstimate& e, std::int64_t budget) {
@@ -130,8 +143,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
         smoothed_ok = true;
         result.check = v;
       } else {
-        why_not = "the smoothed trajectory failed the checker (" +
-                  (v.violations.empty() ? std::string("?") : v.violations.front().constraint) + ")";
+        why_not = "the smoothed trajectory failed the checker (" + ViolationPhrase(v) + ")";
       }
     }
   }
