@@ -9,11 +9,13 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "check/checker.hpp"
 #include "ddp/ddp_solver.hpp"
+#include "ddp/lattice.hpp"
 #include "ddp/node_checks.hpp"
 #include "tiny_problems.hpp"
 
@@ -147,6 +149,46 @@ TEST(ReverseDrive, ThePlanReversesAndWithoutReverseItIsInfeasible) {
     EXPECT_EQ(off.diagnostics.layers[i].waypoint, static_cast<int>(i));
     EXPECT_EQ(off.diagnostics.layers[i].reachable, 0) << i;
   }
+}
+
+// Base acceleration (planner.base_acceleration, off by default) on analog1_paper: the optimum
+// without it reverses the base at waypoints 30 and 31 (0.18 m/s forward to 0.18 m/s back, a
+// change of 0.365 m/s² against a_max = 0.3); with it the plan meets the checker's signed-speed
+// rule. The DDP once compared unsigned path speeds, so a reversal at constant speed passed it.
+TEST(BaseAcceleration, BindsOnAnalog1PaperAndThePlanMeetsTheSignedSpeedRule) {
+  Problem on = test::LoadScenario("analog1_paper");
+  on.planner.base_acceleration = true;
+  const DdpOutcome with = PlanDdp(on);
+  ASSERT_EQ(with.status, PlanStatus::kOptimal) << with.message;
+  for (const char* row : {"base_acceleration", "base_heading_acceleration"}) {
+    EXPECT_EQ(Judge(on, with, row), RowStatus::kPass) << row;
+  }
+  Problem off = on;
+  off.planner.base_acceleration = false;
+  const DdpOutcome without = PlanDdp(off);
+  ASSERT_EQ(without.status, PlanStatus::kOptimal) << without.message;
+  EXPECT_EQ(Judge(on, without, "base_acceleration"), RowStatus::kFail);
+  EXPECT_LT(without.dp_cost, with.dp_cost);
+}
+
+// A move's speed is signed by the direction of travel along the model's reference heading.
+TEST(BaseAcceleration, MoveSpeedIsNegativeWhenReversing) {
+  Problem p = test::LoadScenario("analog1_paper");
+  const BaseRules r = MakeBaseRules(p);
+  const BaseMove fwd = EvaluateMove(r, 0.0, 0.0, 0.0, 0.2, 0.0, 0.0, 1.0);
+  const BaseMove back = EvaluateMove(r, 0.0, 0.0, 0.0, -0.2, 0.0, 0.0, 1.0);
+  ASSERT_TRUE(fwd.admissible && back.admissible);
+  EXPECT_DOUBLE_EQ(fwd.speed, 0.2);
+  EXPECT_DOUBLE_EQ(back.speed, -0.2);
+  p.planner.base_motion = BaseMotion::kArc;
+  const BaseRules ra = MakeBaseRules(p);
+  // An arc from heading π/2 turning by -0.2 rad, driven backwards: h_r = π/2 - 0.1.
+  const double h_r = std::numbers::pi / 2 - 0.1;
+  const BaseMove arc_back = EvaluateMove(ra, 0.0, 0.0, std::numbers::pi / 2, -0.1 * std::cos(h_r),
+                                         -0.1 * std::sin(h_r), std::numbers::pi / 2 - 0.2, 1.0);
+  ASSERT_TRUE(arc_back.admissible);
+  EXPECT_LT(arc_back.speed, 0.0);
+  EXPECT_NEAR(arc_back.speed, -arc_back.path_length, 1e-15);
 }
 
 // unreachable_waypoint: waypoint 2 has no candidate; waypoint 3 after it still gets its counts,

@@ -98,6 +98,11 @@ BaseMove EvaluateMove(const BaseRules& rules, double x0, double y0, double h0, d
     if (!kern::MeetsLimit(std::abs(mv.dh) / dt, rules.omega_max)) return mv;
   }
   mv.snv = (mv.dx * mv.dx + mv.dy * mv.dy + mv.dh * mv.dh) / dt;
+  // The direction of travel, with the reference heading of the motion model (the independent
+  // checker's rule, whatever the rolling switch): forward or reverse.
+  const double h_r = rules.model == BaseMotion::kArc ? h0 + mv.dh / 2.0 : h0;
+  const double along = std::cos(h_r) * mv.dx + std::sin(h_r) * mv.dy;
+  mv.speed = std::copysign(mv.path_length, along) / dt;
   mv.admissible = true;
   return mv;
 }
@@ -158,7 +163,7 @@ Stencil BuildStencil(const Lattice& lattice, const BaseRules& rules, double dt,
           e.kind = mv.kind;
           e.snv = mv.snv;
           e.path_length = mv.path_length;
-          e.speed = mv.path_length / dt;
+          e.speed = mv.speed;
           e.rate = mv.dh / dt;
           entries.push_back(e);
         }

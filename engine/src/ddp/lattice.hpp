@@ -47,6 +47,10 @@ struct BaseMove {
   double dx = 0.0, dy = 0.0, dh = 0.0;  ///< displacement, dh wrapped to (-π, π]
   double path_length = 0.0;             ///< m
   double snv = 0.0;  ///< (dx² + dy² + dh²)/dt: the base's share of ζ_SNV·Δt
+  /// Signed path speed, m/s: path_length/dt, negative when the displacement's part along the
+  /// reference heading h_r (h0, or h0 + δ on arcs; problem.md §4 item 9) is negative. Base
+  /// accelerations are differences of these: reversing at speed v changes it by 2v.
+  double speed = 0.0;
 };
 
 /// What limits the base between two waypoints (from the problem's switches and settings).
@@ -76,7 +80,7 @@ struct StencilEntry {
   BaseMotionKind kind = BaseMotionKind::kStay;
   double snv = 0.0;          ///< base share of ζ_SNV·Δt
   double path_length = 0.0;  ///< m
-  double speed = 0.0;        ///< path_length / dt (base acceleration checks)
+  double speed = 0.0;        ///< BaseMove::speed, signed (base acceleration checks)
   double rate = 0.0;         ///< dh / dt
 };
 

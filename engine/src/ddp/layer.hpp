@@ -61,7 +61,7 @@ struct Layer {
   std::vector<std::uint8_t> branch;                   ///< IK branch id
   std::array<std::vector<double>, kern::kArmDof> q;   ///< joint values, rad
   std::array<std::vector<double>, kern::kArmDof> qd;  ///< arm velocity into the node, rad/s
-  std::vector<double> base_speed;                     ///< path speed into the node, m/s
+  std::vector<double> base_speed;                     ///< signed path speed into the node, m/s
   std::vector<double> base_rate;                      ///< heading rate into the node, rad/s
   std::vector<double> node_cost;                      ///< σ·ζ_TV·w_i
   std::vector<double> best;        ///< optimal cost to here (kUnreachable if none)

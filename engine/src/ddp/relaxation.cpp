@@ -266,7 +266,7 @@ std::int64_t RelaxAllPoses(const IntervalRules& r, const Layer& src, const NodeC
                            dst.poses.x[tp], dst.poses.y[tp], dst.poses.h[tp], r.dt);
     if (!mv.admissible) continue;
     if (!PairAllowed(r, checks, src, sp, dst, tp, mv.kind)) continue;
-    const PairBase pb{mv.snv, mv.path_length / r.dt, mv.dh / r.dt, mv.kind};
+    const PairBase pb{mv.snv, mv.speed, mv.dh / r.dt, mv.kind};
     // No bound here: `worst` and the bound counter are not used.
     evaluated += kernel(lim, nullptr, src, sp, tb, pb, kUnreachable, best, nullptr);
   }
