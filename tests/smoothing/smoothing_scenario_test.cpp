@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "check/checker.hpp"
 #include "ddp/ddp_solver.hpp"
@@ -69,6 +70,36 @@ TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBot
   EXPECT_TRUE(near(c.total, g["total"])) << c.total;
   EXPECT_TRUE(near(c.tv, g["tv"])) << c.tv;
   EXPECT_TRUE(near(c.snv, g["snv"])) << c.snv;
+}
+
+// analog1_paper with the sun in the east (azimuth 90°, elevation 30°: the shadow does not bind).
+// Round 0 converges, and its TCP stays within the tolerance at the rows' 10 samples per interval
+// but leaves it between them (0.0200347 m in interval 27 at t = 26.65 s, which the checker's 20
+// samples see). The validation checks 4 × 10 samples, and the repair round tightens that
+// interval's rows and solves again: the plan then passes the independent checker. Without the
+// repair the planner reported ddp_only ("the smoothed trajectory failed the checker").
+TEST(SmoothingScenario, TcpBetweenTheRowsSamplesIsRepairedAndPassesTheChecker) {
+  Problem p;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioFile(kDir + "scenario.json", &p, &error)) << error;
+  p.environment.sun->azimuth = 90.0 * std::numbers::pi / 180.0;
+  p.environment.sun->elevation = 30.0 * std::numbers::pi / 180.0;
+  const NodeChecks checks(p);
+  DdpControls dc;
+  dc.threads = 2;
+  const DdpOutcome ddp = SolveDdp(p, checks, dc);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
+
+  SmoothingControls sc = test::TestControls();
+  sc.threads = 2;
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, sc);
+  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  EXPECT_GE(out.stats.rounds, 2) << "the first round's TCP was within the tolerance everywhere";
+  CheckOptions co;
+  co.kind = TrajectoryKind::kSmoothed;
+  const CheckReport report = AnalyzeTrajectory(p, out.smoothed.trajectory, co);
+  EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
+  EXPECT_LT(out.smoothed.cost_continuous.total, ddp.result.cost_continuous.total);
 }
 
 // With the shadow on, round 0's chassis shades the target and the re-solve with the DDP's last

@@ -30,6 +30,10 @@ constexpr int kMaxRounds = 4;                  // solve rounds adding geometry r
 constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
 constexpr double kForbiddenActivation = 0.5;   // m
 constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP tolerance slacks
+// The TCP repair round: only when the elastic rows kept no slack to speak of (their penalty
+// below this), and it shrinks an interval's tolerance² by the excess² and this factor.
+constexpr double kTcpRepairPenalty = 1e-6;
+constexpr double kTcpRepairShrink = 0.99;
 
 /// Geometry rows near contact on the trajectory x of `nlp` (the seed spline at first).
 void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vector<double>& x,
@@ -262,6 +266,16 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
       geometry.fix_last = true;
       changed = true;
       cold = true;
+    }
+    if (!report.tcp_excess.empty() && nlp->Penalty(x.data()) <= kTcpRepairPenalty) {
+      // The rows held the tolerance at their samples but the TCP left it between them:
+      // tighten those intervals' rows by the excess (and a little more) and solve again, warm.
+      geometry.tcp_scale.resize(report.tcp_excess.size(), 1.0);
+      for (std::size_t i = 0; i < report.tcp_excess.size(); ++i) {
+        const double r = report.tcp_excess[i];
+        if (r > 0.0) geometry.tcp_scale[i] *= kTcpRepairShrink / (r * r);
+      }
+      changed = true;
     }
     if (report.violations.empty() || !changed) break;
     restart_cold = cold;

@@ -225,7 +225,7 @@ void SmoothingNlp::EvalTcpTolerance(const Block& b, const double* x, double* g, 
   const Waypoint& wa = problem_.task.waypoints[b.interval - 1];
   const Waypoint& wb = problem_.task.waypoints[b.interval];
   const double tol = problem_.planner.smoothing.tcp_tolerance;
-  const double inv_tol2 = 1.0 / (tol * tol);
+  const double inv_tol2 = 1.0 / (tol * tol * geometry_.TcpScale(b.interval));
   for (int k = 1; k < samples_; ++k) {
     const double s = static_cast<double>(k) / samples_;
     const PointEval p = EvaluatePoint(x, b.interval, s);

@@ -109,6 +109,14 @@ struct SmoothingGeometry {
   /// rows and follows the cost instead of fighting its way back inside. Only s = 0 is
   /// feasible: the validation checks the real tolerance.
   double elastic_tcp = 0.0;
+  /// Per interval i (index i, 1 ≤ i ≤ N-1; empty or missing: 1): the TCP tolerance rows of the
+  /// interval hold |e| ≤ √scale·tcp_tolerance at their samples. Below 1 where a solve's TCP
+  /// left the tolerance between the samples (the validation checks a denser sampling than the
+  /// rows): the repair round of SmoothTrajectory.
+  std::vector<double> tcp_scale;
+  [[nodiscard]] double TcpScale(int interval) const {
+    return interval < static_cast<int>(tcp_scale.size()) ? tcp_scale[interval] : 1.0;
+  }
 };
 
 /// What a constraint row stands for, independent of its position: linear rows by kind and

@@ -103,6 +103,33 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
   std::set<GeometryRowSpec> add_c, add_f;
   const double margin = ps.collision_margin;
 
+  // The TCP tolerance between waypoints, on kTcpValidationFactor × the NLP's samples.
+  const double tol = ps.smoothing.tcp_tolerance;
+  const int s_tcp = kTcpValidationFactor * s_nlp;
+  for (int i = 1; i < n && tol > 0.0; ++i) {
+    const double t0 = wps[i - 1].t;
+    const double dt = wps[i].t - t0;
+    double worst = 0.0;
+    double worst_t = t0;
+    for (int k = 1; k < s_tcp; ++k) {
+      const double s = static_cast<double>(k) / s_tcp;
+      const double t = t0 + s * dt;
+      Q q;
+      nlp.Sample(x, i, t, &q, nullptr, nullptr);
+      const Eigen::Vector3d p_task = (1.0 - s) * wps[i - 1].p + s * wps[i].p;
+      const double e = (TcpPose(robot, q).translation() - p_task).norm();
+      if (e > worst) {
+        worst = e;
+        worst_t = t;
+      }
+    }
+    if (!Meets(worst, tol)) {
+      out.Add("tcp_tolerance", worst_t, worst, tol, "interval " + std::to_string(i));
+      report.tcp_excess.resize(static_cast<std::size_t>(n), 0.0);
+      report.tcp_excess[static_cast<std::size_t>(i)] = worst / tol;
+    }
+  }
+
   for (int i = 1; i < n; ++i) {
     const double t0 = wps[i - 1].t;
     const double dt = wps[i].t - t0;
@@ -125,14 +152,6 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         }
         if (ps.constraints.acceleration && !Meets(std::abs(qdd[3 + a]), l.a_max)) {
           out.Add("joint_acceleration", t, qdd[3 + a], l.a_max, j);
-        }
-      }
-      if (ps.smoothing.tcp_tolerance > 0.0 && k > 0 && k < s_dense) {
-        const Eigen::Vector3d p_task = (1.0 - s) * wps[i - 1].p + s * wps[i].p;
-        const double e = (TcpPose(robot, q).translation() - p_task).norm();
-        if (!Meets(e, ps.smoothing.tcp_tolerance)) {
-          out.Add("tcp_tolerance", t, e, ps.smoothing.tcp_tolerance,
-                  "interval " + std::to_string(i));
         }
       }
       if (geometry.collision != nullptr) {

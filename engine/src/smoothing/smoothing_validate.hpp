@@ -1,7 +1,8 @@
 // The smoothing stage's own verdict on its solution (problem.md §6: never report a
 // constraint-breaking trajectory as a success): every §4 constraint and the task on the dense
-// sampling of §6 (samples_per_interval), with the limit rule of problem.md
-// (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
+// sampling of §6 (samples_per_interval; the TCP tolerance on kTcpValidationFactor times as many
+// samples), with the limit rule of problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint
+// equalities to 1e-6.
 #pragma once
 
 #include <string>
@@ -27,7 +28,16 @@ struct ValidationReport {
   /// one's penetration, m (empty and 0 when only the exact test saw the contact).
   std::string shadow_bodies;
   double shadow_depth = 0.0;
+  /// Per interval (index = interval, 0 unused; empty when none): the largest TCP error over
+  /// the validation's TCP samples divided by tcp_tolerance, for the intervals where it exceeds
+  /// the tolerance.
+  std::vector<double> tcp_excess;
 };
+
+/// TCP samples per interval of the validation: this many times the NLP's (its rows hold the
+/// tolerance at the NLP's samples only; the checker samples 20 per interval, and 4 × 10
+/// includes those).
+inline constexpr int kTcpValidationFactor = 4;
 
 /// "chassis 0.200 m inside the ray" for a report with shadow_bodies, else "".
 std::string ShadowPhrase(const ValidationReport& report);
