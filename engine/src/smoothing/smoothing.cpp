@@ -316,7 +316,7 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     return finish();
   }
   if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {
-    out.smoothed.solver.message = "smoothed trajectory costs more than the DDP seed (" +
+    out.smoothed.solver.message = history + "smoothed trajectory costs more than the DDP seed (" +
                                   std::to_string(out.smoothed.cost_continuous.total) + " > " +
                                   std::to_string(out.seed_cost.total) + ")";
     return finish();
