@@ -139,6 +139,7 @@ TEST(SmoothingDerivatives, TurnInPlaceEveryRowKind) {
   Problem p = test::LineProblem(5);
   p.planner.smoothing.samples_per_interval = 4;
   p.planner.allow_reverse = false;
+  p.planner.base_acceleration = true;
   AddObstacles(&p);
   p.environment.forbidden.polygons = {{{0.0, -1.2}, {0.6, -1.2}, {0.6, -0.7}, {0.0, -0.7}}};
   const std::vector<BasePose2> bases = {
@@ -153,10 +154,11 @@ TEST(SmoothingDerivatives, TurnInPlaceEveryRowKind) {
   g.forbidden_rows = AllForbiddenRows(5, 1);
   const SmoothingNlp nlp(p, seed, g);
   const std::set<RowKind> seen = CheckDerivatives(nlp);
-  for (RowKind k : {RowKind::kWaypointPose, RowKind::kWaypointQ3, RowKind::kRest,
-                    RowKind::kVelocity, RowKind::kAcceleration, RowKind::kTurnRate,
-                    RowKind::kBaseKind, RowKind::kLateral, RowKind::kForward, RowKind::kBaseSpeed,
-                    RowKind::kTcpTolerance, RowKind::kCollision, RowKind::kForbidden}) {
+  for (RowKind k :
+       {RowKind::kWaypointPose, RowKind::kWaypointQ3, RowKind::kRest, RowKind::kVelocity,
+        RowKind::kAcceleration, RowKind::kTurnRate, RowKind::kBaseKind, RowKind::kLateral,
+        RowKind::kForward, RowKind::kBaseSpeed, RowKind::kTcpTolerance, RowKind::kCollision,
+        RowKind::kForbidden, RowKind::kBaseAcceleration, RowKind::kBaseHeadingAcceleration}) {
     EXPECT_TRUE(seen.count(k)) << "no row of kind " << RowKindName(k);
   }
 }
@@ -214,6 +216,7 @@ TEST(SmoothingDerivatives, ArcModelWithRectangleFootprint) {
   p.planner.smoothing.samples_per_interval = 3;
   p.planner.base_motion = BaseMotion::kArc;
   p.planner.allow_reverse = false;
+  p.planner.base_acceleration = true;
   p.planner.footprint = Footprint::kRectangle;
   p.environment.forbidden.polygons = {{{-0.5, -1.5}, {0.8, -1.5}, {0.8, -0.9}, {-0.5, -0.9}}};
   // Curving, straight (δ = 0: the series branch) and a near-zero turn.
@@ -227,7 +230,8 @@ TEST(SmoothingDerivatives, ArcModelWithRectangleFootprint) {
   const SmoothingNlp nlp(p, seed, g);
   const std::set<RowKind> seen = CheckDerivatives(nlp);
   for (RowKind k : {RowKind::kLateral, RowKind::kForward, RowKind::kBaseSpeed,
-                    RowKind::kTcpTolerance, RowKind::kForbidden, RowKind::kWaypointPose}) {
+                    RowKind::kTcpTolerance, RowKind::kForbidden, RowKind::kWaypointPose,
+                    RowKind::kBaseAcceleration, RowKind::kBaseHeadingAcceleration}) {
     EXPECT_TRUE(seen.count(k)) << "no row of kind " << RowKindName(k);
   }
 }

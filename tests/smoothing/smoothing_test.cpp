@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "check/checker.hpp"
 #include "cost/trajectory_cost.hpp"
 #include "smoothing/smoothing_ipopt.hpp"
 #include "smoothing/smoothing_nlp.hpp"
@@ -65,6 +66,38 @@ TEST(Smoothing, StraightLineFromAFeasibleSeed) {
     EXPECT_NEAR(tr.qd.back()[a], 0.0, 1e-9);
   }
   for (std::size_t k = 1; k < tr.t.size(); ++k) EXPECT_GT(tr.t[k], tr.t[k - 1]);
+}
+
+// planner.base_acceleration: the stage bounds the change of the signed path speed and of the
+// heading rate at every interior waypoint (the checker's rule). With a tiny a_max the optimum
+// without those rows changes the base speed at some waypoint by more; with them the result
+// passes the checker's base_acceleration rows.
+TEST(Smoothing, BaseAccelerationRowsMeetTheCheckersRule) {
+  Problem p = test::LineProblem(8);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(8), &seed));
+  p.robot.base.a_max = 2e-3;
+  p.robot.base.alpha_max = 2e-3;
+  p.planner.base_acceleration = true;
+  const auto judge = [&](const Trajectory& tr, const char* row) {
+    CheckOptions co;
+    co.kind = TrajectoryKind::kSmoothed;
+    const CheckReport r = AnalyzeTrajectory(p, tr, co);
+    const CheckRow* found = r.Row(row);
+    return found != nullptr ? found->status : RowStatus::kNotApplicable;
+  };
+  Problem free_base = p;
+  free_base.planner.base_acceleration = false;
+  const SmoothingOutcome off = SmoothTrajectory(free_base, seed, test::TestControls());
+  ASSERT_TRUE(off.success) << off.smoothed.solver.message;
+  EXPECT_EQ(judge(off.smoothed.trajectory, "base_acceleration"), RowStatus::kFail)
+      << "the rows would not bind";
+
+  const SmoothingOutcome on = SmoothTrajectory(p, seed, test::TestControls());
+  ASSERT_TRUE(on.success) << on.smoothed.solver.status << ": " << on.smoothed.solver.message;
+  EXPECT_EQ(judge(on.smoothed.trajectory, "base_acceleration"), RowStatus::kPass);
+  EXPECT_EQ(judge(on.smoothed.trajectory, "base_heading_acceleration"), RowStatus::kPass);
+  EXPECT_GE(on.smoothed.cost_continuous.total, off.smoothed.cost_continuous.total);
 }
 
 TEST(Smoothing, PerturbedFeasibleSeedCostsNoMore) {

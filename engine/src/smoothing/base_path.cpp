@@ -168,6 +168,14 @@ double LongitudinalDisplacement(BaseMotion motion, const double* z, double* grad
   return Out(Longitudinal(motion, za), grad6);
 }
 
+double SignedPathLength(BaseMotion motion, const double* z, double* grad6) {
+  Ad za[6];
+  Seed(z, za);
+  Ad l = Longitudinal(motion, za);
+  if (motion == BaseMotion::kArc) l = l * DeltaOverSin(Ad((za[5] - za[2]) / 2.0));
+  return Out(l, grad6);
+}
+
 double TargetCost(const RobotModel& robot, const std::optional<Eigen::Vector3d>& target,
                   const Eigen::Vector3d& qb, Eigen::Vector3d* grad) {
   if (!target) {

@@ -39,6 +39,11 @@ double PathLengthSquared(BaseMotion motion, const double* z, double* grad6);
 double LateralDisplacement(BaseMotion motion, const double* z, double* grad6);
 double LongitudinalDisplacement(BaseMotion motion, const double* z, double* grad6);
 
+/// Signed path length: ℓ for turn_in_place, ℓ·δ/sin δ on an arc (= ± the path length when the
+/// lateral displacement is 0, negative backwards), with its gradient in z. Divided by Δt it is
+/// the signed speed whose differences the base acceleration limit bounds (problem.md §4 item 8).
+double SignedPathLength(BaseMotion motion, const double* z, double* grad6);
+
 /// ζ_TV = 1 - x̂_C·η̂ at base pose (x, y, h) (problem.md §5), gradient in (x, y, h) if given.
 /// Zero (and zero gradient) without a target.
 double TargetCost(const RobotModel& robot, const std::optional<Eigen::Vector3d>& target,

@@ -172,6 +172,9 @@ void SmoothingNlp::EvalBlock(const Block& b, const double* x, double* g, double*
     case RowKind::kBaseSpeed:
       EvalBaseRow(b, x, g, jac);
       return;
+    case RowKind::kBaseAcceleration:
+      EvalBaseAcceleration(b, x, g, jac);
+      return;
     case RowKind::kCollision:
       EvalCollision(b, x, g, jac, slot);
       return;
@@ -254,6 +257,29 @@ void SmoothingNlp::EvalBaseRow(const Block& b, const double* x, double* g, doubl
     default:
       g[0] = PathLengthSquared(motion_, z, jac);
       return;
+  }
+}
+
+void SmoothingNlp::EvalBaseAcceleration(const Block& b, const double* x, double* g,
+                                        double* jac) const {
+  const auto& times = spline_.Times();
+  const int i = b.interval;
+  const double dt1 = times[i] - times[i - 1];
+  const double dt2 = times[i + 1] - times[i];
+  double z1[6];
+  double z2[6];
+  IntervalBase(x, i, z1);
+  IntervalBase(x, i + 1, z2);
+  double g1[6];
+  double g2[6];
+  const double l1 = SignedPathLength(motion_, z1, jac != nullptr ? g1 : nullptr);
+  const double l2 = SignedPathLength(motion_, z2, jac != nullptr ? g2 : nullptr);
+  g[0] = l2 / dt2 - l1 / dt1;
+  if (jac == nullptr) return;
+  std::fill(jac, jac + kBaseAccelerationVars, 0.0);
+  for (int k = 0; k < 6; ++k) {
+    jac[k] -= g1[k] / dt1;
+    jac[3 + k] += g2[k] / dt2;
   }
 }
 

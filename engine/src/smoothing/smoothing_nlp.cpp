@@ -17,10 +17,22 @@ namespace owb {
 using namespace smoothing_detail;  // NOLINT(google-build-using-namespace)
 
 const char* RowKindName(RowKind k) {
-  static constexpr std::array<const char*, kRowKindCount> kNames = {
-      "waypoint_pose", "waypoint_q3", "rest",           "velocity", "acceleration",
-      "turn_rate",     "base_kind",   "lateral",        "forward",  "base_speed",
-      "tcp_tolerance", "collision",   "forbidden_area", "shadow"};
+  static constexpr std::array<const char*, kRowKindCount> kNames = {"waypoint_pose",
+                                                                    "waypoint_q3",
+                                                                    "rest",
+                                                                    "velocity",
+                                                                    "acceleration",
+                                                                    "turn_rate",
+                                                                    "base_kind",
+                                                                    "lateral",
+                                                                    "forward",
+                                                                    "base_speed",
+                                                                    "tcp_tolerance",
+                                                                    "collision",
+                                                                    "forbidden_area",
+                                                                    "shadow",
+                                                                    "base_acceleration",
+                                                                    "base_heading_acceleration"};
   return kNames[static_cast<int>(k)];
 }
 
@@ -199,6 +211,16 @@ void SmoothingNlp::BuildLinearRows() {
     if (motion_ == BaseMotion::kArc) turn = std::min(turn, 3.0);
     if (turn < kInfinity)
       AddLinear(RowKind::kTurnRate, {{b1 + 2, 1.0}, {b0 + 2, -1.0}}, -turn, turn);
+    if (ps.base_acceleration && ps.constraints.base_limits && i + 1 < n_wp_) {
+      // Heading rates of intervals i and i+1 (headings unwrapped: the differences are the
+      // wrapped ones of the checker) differ by at most α_max·Δt̄ at waypoint i.
+      const double dt2 = times[i + 1] - times[i];
+      const double lim = Shrunk(problem_.robot.base.alpha_max * 0.5 * (dt + dt2));
+      AddLinear(
+          RowKind::kBaseHeadingAcceleration,
+          {{3 * (i + 1) + 2, 1.0 / dt2}, {b1 + 2, -(1.0 / dt2 + 1.0 / dt)}, {b0 + 2, 1.0 / dt}},
+          -lim, lim);
+    }
     if (motion_ != BaseMotion::kTurnInPlace) continue;
     const BaseMotionKind k = kinds_[i];
     if (k == BaseMotionKind::kRotate || k == BaseMotionKind::kStay) {
@@ -231,6 +253,11 @@ int SmoothingNlp::AddBlock(RowKind kind, int interval, int rows, bool base_only,
   b.jac0 = n_jac_;
   std::array<int, kIntervalVars> vars{};
   IntervalVariables(interval, vars.data());
+  if (kind == RowKind::kBaseAcceleration) {
+    // Waypoints interval-1, interval, interval+1: nine consecutive base variables.
+    b.nvars = kBaseAccelerationVars;
+    for (int r = 0; r < b.nvars; ++r) vars[r] = 3 * (interval - 1) + r;
+  }
   block_vars_.insert(block_vars_.end(), vars.begin(), vars.begin() + b.nvars);
   n_rows_ += rows;
   n_jac_ += rows * b.nvars;
@@ -268,6 +295,13 @@ void SmoothingNlp::BuildBlocks() {
     if (moves && ps.constraints.base_limits) {
       const double len = problem_.robot.base.v_max * (times[i] - times[i - 1]);
       AddBlock(RowKind::kBaseSpeed, i, 1, true, -kInfinity, Shrunk(Shrunk(len * len)));
+    }
+    if (ps.base_acceleration && ps.constraints.base_limits && i + 1 < n_wp_) {
+      // At waypoint i (problem.md §4 item 8, the checker's rule): the signed path speeds of
+      // intervals i and i+1 differ by at most a_max·Δt̄.
+      const double dt_bar = 0.5 * (times[i + 1] - times[i - 1]);
+      const double lim = Shrunk(problem_.robot.base.a_max * dt_bar);
+      AddBlock(RowKind::kBaseAcceleration, i, 1, true, -lim, lim);
     }
   }
   BuildGeometryBlocks();

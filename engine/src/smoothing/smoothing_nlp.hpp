@@ -61,8 +61,10 @@ enum class RowKind : std::uint8_t {
   kCollision,
   kForbidden,
   kShadow,
+  kBaseAcceleration,         ///< signed path speed difference at an interior waypoint
+  kBaseHeadingAcceleration,  ///< heading rate difference at an interior waypoint (linear)
 };
-inline constexpr int kRowKindCount = 14;
+inline constexpr int kRowKindCount = 16;
 const char* RowKindName(RowKind k);
 
 /// One geometry row on `interval` (1..N-1) for `index`: collision, a pair of
@@ -216,6 +218,7 @@ class SmoothingNlp {
   void EvalPose(const Block& b, const double* x, double* g, double* jac) const;
   void EvalTcpTolerance(const Block& b, const double* x, double* g, double* jac) const;
   void EvalBaseRow(const Block& b, const double* x, double* g, double* jac) const;
+  void EvalBaseAcceleration(const Block& b, const double* x, double* g, double* jac) const;
   void EvalCollision(const Block& b, const double* x, double* g, double* jac, int slot) const;
   void EvalForbidden(const Block& b, const double* x, double* g, double* jac, int slot) const;
   void EvalShadow(const Block& b, const double* x, double* g, double* jac, int slot) const;

@@ -244,9 +244,31 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       }
     }
   }
-  if (ps.base_acceleration) {
-    out.Add("base_acceleration", wps[0].t, 0.0, 0.0,
-            "not enforced by the smoothing stage (piecewise-linear base)");
+  if (ps.base_acceleration && ps.constraints.base_limits) {
+    // At the waypoints, as the checker judges it (the base is piecewise linear or on arcs, so
+    // its velocity jumps there): signed path speeds and heading rates of the two intervals.
+    const auto signed_speed = [&](int i, double* rate) {
+      double z[6];
+      for (int r = 0; r < 6; ++r) z[r] = x[3 * (i - 1) + r];
+      const double dt = wps[i].t - wps[i - 1].t;
+      const double path = std::sqrt(PathLengthSquared(motion, z, nullptr));
+      *rate = (z[5] - z[2]) / dt;
+      return std::copysign(path, LongitudinalDisplacement(motion, z, nullptr)) / dt;
+    };
+    for (int i = 1; i + 1 < n; ++i) {
+      const double dt_bar = 0.5 * (wps[i + 1].t - wps[i - 1].t);
+      double w1 = 0.0;
+      double w2 = 0.0;
+      const double v1 = signed_speed(i, &w1);
+      const double v2 = signed_speed(i + 1, &w2);
+      const std::string at = "waypoint " + std::to_string(i);
+      const double a = std::abs(v2 - v1) / dt_bar;
+      const double alpha = std::abs(w2 - w1) / dt_bar;
+      if (!Meets(a, robot.base.a_max))
+        out.Add("base_acceleration", wps[i].t, a, robot.base.a_max, at);
+      if (!Meets(alpha, robot.base.alpha_max))
+        out.Add("base_heading_acceleration", wps[i].t, alpha, robot.base.alpha_max, at);
+    }
   }
   if (geometry.collision != nullptr && geometry.collision->ShadowActive()) {
     Q q;
