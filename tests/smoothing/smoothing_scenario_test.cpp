@@ -102,6 +102,36 @@ TEST(SmoothingScenario, TcpBetweenTheRowsSamplesIsRepairedAndPassesTheChecker) {
   EXPECT_LT(out.smoothed.cost_continuous.total, ddp.result.cost_continuous.total);
 }
 
+// analog1_paper with the shadow off for the whole plan: the DDP then finds a cheaper plan (1.811)
+// than with it, and the first start (adaptive barrier) converges to a worse local optimum
+// (1.890, costlier than the seed: the stage used to give up, ddp_only). The second start with
+// the monotone barrier strategy reaches 1.648, below the seed in both terms.
+TEST(SmoothingScenario, SecondStartBeatsTheSeedWhenTheFirstDoesNot) {
+  Problem p;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioFile(kDir + "scenario.json", &p, &error)) << error;
+  p.planner.constraints.shadow = false;
+  const NodeChecks checks(p);
+  DdpControls dc;
+  dc.threads = 2;
+  const DdpOutcome ddp = SolveDdp(p, checks, dc);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
+
+  SmoothingControls sc = test::TestControls();
+  sc.threads = 2;
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, sc);
+  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  EXPECT_GE(out.stats.rounds, 2);
+  const Cost& c = out.smoothed.cost_continuous;
+  EXPECT_LT(c.total, ddp.result.cost_continuous.total);
+  EXPECT_LT(c.tv, ddp.result.cost_continuous.tv);
+  EXPECT_LT(c.snv, ddp.result.cost_continuous.snv);
+  CheckOptions co;
+  co.kind = TrajectoryKind::kSmoothed;
+  const CheckReport report = AnalyzeTrajectory(p, out.smoothed.trajectory, co);
+  EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
+}
+
 // With the shadow on, round 0's chassis shades the target and the re-solve with the DDP's last
 // configuration fixed is locally infeasible (docs/smoothing.md): its restoration phase stalls
 // and is stopped then, well before the iteration cap (it used to run into it: 568 iterations,

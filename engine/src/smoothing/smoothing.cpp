@@ -153,6 +153,130 @@ Trajectory SampleTrajectory(const Problem& problem, const SmoothingNlp& nlp,
   return tr;
 }
 
+// One attempt: round 0 cold from the seed, then the rounds the validation asks for. Fills *out
+// (its seed_cost must be set; stats are accumulated).
+void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingControls& controls,
+                 IpoptRunOptions opt, const SmoothingGeometry& initial_geometry,
+                 const std::vector<double>& seed_x, SmoothingOutcome* out_ptr) {
+  SmoothingOutcome& out = *out_ptr;
+  std::vector<double> x = seed_x;
+  const auto stopped = [&] {
+    if (!RequestedStop(opt, &out.cancelled, &out.time_limit)) return false;
+    out.smoothed.solver = {"User_Requested_Stop", out.stats.iterations, StopMessage(out.cancelled)};
+    return true;
+  };
+  // Round 0 solves cold from the seed, with elastic TCP tolerance rows and the arm's shadow
+  // rows. Later rounds add what the validation asks for: geometry rows that came near contact
+  // (warm: from the previous solution with its multipliers, new rows at 0), or, when a rover
+  // body shades the target, the seed's last configuration fixed (cold, from the seed).
+  SmoothingGeometry geometry = initial_geometry;
+  geometry.shadow = true;
+  geometry.elastic_tcp = kElasticTcpWeight;
+  std::unique_ptr<SmoothingNlp> nlp;
+  IpoptRun run;
+  ValidationReport report;
+  IpoptMultipliers warm;
+  bool restart_cold = false;
+  std::string history;  // what earlier rounds ended with, for the message
+  for (int round = 0; round < kMaxRounds; ++round) {
+    if (round > 0 && stopped()) return;
+    auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
+    next->SetThreads(controls.threads);
+    std::vector<double> x_start = next->StartPoint();
+    opt.warm = nullptr;
+    if (round > 0 && !restart_cold) {
+      x_start = run.x;
+      warm = MapMultipliers(*nlp, run.multipliers, *next);
+      opt.warm = &warm;
+    }
+    nlp = std::move(next);
+    run = RunIpopt(*nlp, x_start, opt);
+    out.stats.iterations += run.iterations;
+    out.stats.time_solver_s += run.time_solver_s;
+    out.stats.time_evaluations_s += run.time_evaluations_s;
+    out.stats.evaluations += run.evaluations;
+    out.stats.variables = nlp->VariableCount();
+    out.stats.constraints = nlp->ConstraintCount();
+    out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
+    ++out.stats.rounds;
+    if (!run.returned_point || !run.converged) break;
+    x = run.x;
+    report = ValidateSmoothed(problem, *nlp, x, geometry);
+    const bool more_rows = !report.missing_collision.empty() || !report.missing_forbidden.empty();
+    bool changed = more_rows;
+    bool cold = false;
+    if (report.shadow_failed && !geometry.fix_last) {
+      // The arm bodies have shadow rows, so a rover body shades the target: fix the last
+      // configuration to the seed's, which the DDP checked, and solve again from the seed.
+      const std::string phrase = ShadowPhrase(report);
+      history += "round " + std::to_string(round) + " shades the target (" +
+                 (phrase.empty() ? "" : phrase + ", ") + "cost " +
+                 std::to_string(nlp->CostParts(x.data()).total) +
+                 "), re-solved with the seed's last configuration fixed; ";
+      geometry.fix_last = true;
+      changed = true;
+      cold = true;
+    }
+    if (!report.tcp_excess.empty() && nlp->Penalty(x.data()) <= kTcpRepairPenalty) {
+      // The rows held the tolerance at their samples but the TCP left it between them:
+      // tighten those intervals' rows by the excess (and a little more) and solve again, warm.
+      geometry.tcp_scale.resize(report.tcp_excess.size(), 1.0);
+      for (std::size_t i = 0; i < report.tcp_excess.size(); ++i) {
+        const double r = report.tcp_excess[i];
+        if (r > 0.0) geometry.tcp_scale[i] *= kTcpRepairShrink / (r * r);
+      }
+      changed = true;
+    }
+    if (report.violations.empty() || !changed) break;
+    restart_cold = cold;
+    Merge(&geometry.collision_rows, report.missing_collision);
+    Merge(&geometry.forbidden_rows, report.missing_forbidden);
+  }
+
+  out.cancelled = run.cancelled;
+  out.time_limit = run.time_limit;
+  out.smoothed.solver.status = run.status;
+  out.smoothed.solver.iterations = out.stats.iterations;
+  if (!run.returned_point) {
+    out.smoothed.solver.message = run.message.empty() ? "Ipopt returned no point" : run.message;
+    return;
+  }
+  if (!run.converged) {
+    out.smoothed.solver.message = history + run.message;
+    x = run.x;
+    report = ValidateSmoothed(problem, *nlp, x, geometry);
+  }
+  out.violations = report.violations;
+  out.smoothed.trajectory = SampleTrajectory(problem, *nlp, x);
+  out.smoothed.cost_continuous = nlp->CostParts(x.data());
+  if (!run.converged) return;
+  if (!out.violations.empty()) {
+    const Violation& v = out.violations.front();
+    out.smoothed.solver.message =
+        history + "smoothed trajectory fails validation: " + v.constraint + " (" + v.detail + ", " +
+        std::to_string(v.value) + " vs " + std::to_string(v.limit) + ")";
+    const double penalty = nlp->Penalty(x.data());
+    if (v.constraint == "tcp_tolerance" && penalty > 0.0) {
+      // Converged with slack left in the elastic rows: no trajectory of this class (one cubic
+      // per interval and joint) near the seed keeps the TCP within the tolerance.
+      out.smoothed.solver.message +=
+          "; the elastic TCP-tolerance rows kept slack (penalty " + std::to_string(penalty) +
+          "): Ipopt found no spline trajectory near the seed within the tolerance";
+    }
+    return;
+  }
+  if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {
+    out.smoothed.solver.message = history + "smoothed trajectory costs more than the DDP seed (" +
+                                  std::to_string(out.smoothed.cost_continuous.total) + " > " +
+                                  std::to_string(out.seed_cost.total) + ")";
+    // A second start can find a cheaper local optimum; not after the shadow fallback, whose
+    // fixed end, not the barrier path, is what costs (measured on analog1_paper with `arc`).
+    out.lost_to_seed = !geometry.fix_last;
+    return;
+  }
+  out.success = true;
+}
+
 }  // namespace
 
 SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
@@ -216,112 +340,35 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   };
   if (stopped()) return finish();
 
-  // Round 0 solves cold from the seed, with elastic TCP tolerance rows and the arm's shadow
-  // rows. Later rounds add what the validation asks for: geometry rows that came near contact
-  // (warm: from the previous solution with its multipliers, new rows at 0), or, when a rover
-  // body shades the target, the seed's last configuration fixed (cold, from the seed).
-  geometry.shadow = true;
-  geometry.elastic_tcp = kElasticTcpWeight;
-  std::unique_ptr<SmoothingNlp> nlp;
-  IpoptRun run;
-  ValidationReport report;
-  IpoptMultipliers warm;
-  bool restart_cold = false;
-  std::string history;  // what earlier rounds ended with, for the message
-  for (int round = 0; round < kMaxRounds; ++round) {
-    if (round > 0 && stopped()) return finish();
-    auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
-    next->SetThreads(controls.threads);
-    std::vector<double> x_start = next->StartPoint();
-    opt.warm = nullptr;
-    if (round > 0 && !restart_cold) {
-      x_start = run.x;
-      warm = MapMultipliers(*nlp, run.multipliers, *next);
-      opt.warm = &warm;
-    }
-    nlp = std::move(next);
-    run = RunIpopt(*nlp, x_start, opt);
-    out.stats.iterations += run.iterations;
-    out.stats.time_solver_s += run.time_solver_s;
-    out.stats.time_evaluations_s += run.time_evaluations_s;
-    out.stats.evaluations += run.evaluations;
-    out.stats.variables = nlp->VariableCount();
-    out.stats.constraints = nlp->ConstraintCount();
-    out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
-    ++out.stats.rounds;
-    if (!run.returned_point || !run.converged) break;
-    x = run.x;
-    report = ValidateSmoothed(problem, *nlp, x, geometry);
-    const bool more_rows = !report.missing_collision.empty() || !report.missing_forbidden.empty();
-    bool changed = more_rows;
-    bool cold = false;
-    if (report.shadow_failed && !geometry.fix_last) {
-      // The arm bodies have shadow rows, so a rover body shades the target: fix the last
-      // configuration to the seed's, which the DDP checked, and solve again from the seed.
-      const std::string phrase = ShadowPhrase(report);
-      history += "round " + std::to_string(round) + " shades the target (" +
-                 (phrase.empty() ? "" : phrase + ", ") + "cost " +
-                 std::to_string(nlp->CostParts(x.data()).total) +
-                 "), re-solved with the seed's last configuration fixed; ";
-      geometry.fix_last = true;
-      changed = true;
-      cold = true;
-    }
-    if (!report.tcp_excess.empty() && nlp->Penalty(x.data()) <= kTcpRepairPenalty) {
-      // The rows held the tolerance at their samples but the TCP left it between them:
-      // tighten those intervals' rows by the excess (and a little more) and solve again, warm.
-      geometry.tcp_scale.resize(report.tcp_excess.size(), 1.0);
-      for (std::size_t i = 0; i < report.tcp_excess.size(); ++i) {
-        const double r = report.tcp_excess[i];
-        if (r > 0.0) geometry.tcp_scale[i] *= kTcpRepairShrink / (r * r);
-      }
-      changed = true;
-    }
-    if (report.violations.empty() || !changed) break;
-    restart_cold = cold;
-    Merge(&geometry.collision_rows, report.missing_collision);
-    Merge(&geometry.forbidden_rows, report.missing_forbidden);
-  }
-
-  out.cancelled = run.cancelled;
-  out.time_limit = run.time_limit;
-  out.smoothed.solver.status = run.status;
-  out.smoothed.solver.iterations = out.stats.iterations;
-  if (!run.returned_point) {
-    out.smoothed.solver.message = run.message.empty() ? "Ipopt returned no point" : run.message;
-    return finish();
-  }
-  if (!run.converged) {
-    out.smoothed.solver.message = history + run.message;
-    x = run.x;
-    report = ValidateSmoothed(problem, *nlp, x, geometry);
-  }
-  out.violations = report.violations;
-  out.smoothed.trajectory = SampleTrajectory(problem, *nlp, x);
-  out.smoothed.cost_continuous = nlp->CostParts(x.data());
-  if (!run.converged) return finish();
-  if (!out.violations.empty()) {
-    const Violation& v = out.violations.front();
-    out.smoothed.solver.message =
-        history + "smoothed trajectory fails validation: " + v.constraint + " (" + v.detail + ", " +
-        std::to_string(v.value) + " vs " + std::to_string(v.limit) + ")";
-    const double penalty = nlp->Penalty(x.data());
-    if (v.constraint == "tcp_tolerance" && penalty > 0.0) {
-      // Converged with slack left in the elastic rows: no trajectory of this class (one cubic
-      // per interval and joint) near the seed keeps the TCP within the tolerance.
+  // The rounds from the seed; when they converge to a validated point that costs more than the
+  // seed (a worse local optimum), once more with the monotone barrier strategy, whose path
+  // differs (docs/smoothing.md, "Second start"). The cheaper validated result is kept.
+  SolveRounds(problem, seed, controls, opt, geometry, seed_x, &out);
+  if (out.lost_to_seed && !out.cancelled && !out.time_limit) {
+    SmoothingOutcome second;
+    second.seed_cost = out.seed_cost;
+    IpoptRunOptions opt2 = opt;
+    opt2.monotone_mu = true;
+    SolveRounds(problem, seed, controls, opt2, geometry, seed_x, &second);
+    second.stats.iterations += out.stats.iterations;
+    second.stats.time_solver_s += out.stats.time_solver_s;
+    second.stats.time_evaluations_s += out.stats.time_evaluations_s;
+    second.stats.evaluations += out.stats.evaluations;
+    second.stats.rounds += out.stats.rounds;
+    second.smoothed.solver.iterations = second.stats.iterations;
+    if (second.success) {
+      out = std::move(second);
+    } else {
+      out.stats = second.stats;
+      out.cancelled = second.cancelled;
+      out.time_limit = second.time_limit;
+      out.smoothed.solver.iterations = second.stats.iterations;
       out.smoothed.solver.message +=
-          "; the elastic TCP-tolerance rows kept slack (penalty " + std::to_string(penalty) +
-          "): Ipopt found no spline trajectory near the seed within the tolerance";
+          "; a second start (monotone barrier) did not do better: " +
+          (second.smoothed.solver.message.empty() ? second.smoothed.solver.status
+                                                  : second.smoothed.solver.message);
     }
-    return finish();
   }
-  if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {
-    out.smoothed.solver.message = history + "smoothed trajectory costs more than the DDP seed (" +
-                                  std::to_string(out.smoothed.cost_continuous.total) + " > " +
-                                  std::to_string(out.seed_cost.total) + ")";
-    return finish();
-  }
-  out.success = true;
   return finish();
 }
 

@@ -53,6 +53,9 @@ struct SmoothingOutcome {
   SmoothedResult smoothed;            ///< the trajectory (filled whenever Ipopt returned a point)
   Cost seed_cost;                     ///< continuous cost of the DDP seed (linear interpolation)
   std::vector<Violation> violations;  ///< what the dense validation found (empty on success)
+  /// Converged and validated, but costlier than the seed, without the shadow fallback (then a
+  /// second start is tried).
+  bool lost_to_seed = false;
   SmoothingStats stats;
 };
 

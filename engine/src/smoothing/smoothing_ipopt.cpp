@@ -282,7 +282,7 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     // Ipopt relaxes every bound by 1e-8 by default; our limits already sit kLimitSafety inside
     // the spec's, and a relaxation that large would carry a solution over them.
     o.SetNumericValue("bound_relax_factor", 1e-10);
-    o.SetStringValue("mu_strategy", "adaptive");
+    o.SetStringValue("mu_strategy", options.monotone_mu ? "monotone" : "adaptive");
     o.SetStringValue("hessian_approximation", options.hessian == SmoothingHessian::kLimitedMemory
                                                   ? "limited-memory"
                                                   : "exact");

@@ -35,6 +35,9 @@ struct IpoptRunOptions {
   /// Warm start: the multipliers that go with the start point (sized for this NLP), or null
   /// for a cold start. Ipopt then starts close to the barrier path of the previous solve.
   const IpoptMultipliers* warm = nullptr;
+  /// Ipopt's monotone (Fiacco–McCormick) barrier update instead of the adaptive one: the
+  /// stage's second start when the first converged to a point costlier than the seed.
+  bool monotone_mu = false;
 };
 
 /// The stop requested now, if any (the cancel flag first, then the deadline): sets *cancelled
