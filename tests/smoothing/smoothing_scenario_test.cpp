@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -34,6 +35,31 @@ void PlanAnalog1PaperDdp(Problem* p, DdpOutcome* ddp) {
   dc.threads = 2;
   *ddp = SolveDdp(*p, checks, dc);
   ASSERT_EQ(ddp->status, PlanStatus::kOptimal) << ddp->message;
+}
+
+// A variant of analog1_paper planned with every constraint of the variant (DDP at 2 threads)
+// and smoothed at 2 threads; the smoothed trajectory must succeed and pass the checker.
+SmoothingOutcome SmoothVariant(const std::function<void(Problem*)>& change, DdpOutcome* ddp) {
+  Problem p;
+  std::string error;
+  EXPECT_TRUE(ReadScenarioFile(kDir + "scenario.json", &p, &error)) << error;
+  change(&p);
+  const NodeChecks checks(p);
+  DdpControls dc;
+  dc.threads = 2;
+  *ddp = SolveDdp(p, checks, dc);
+  EXPECT_EQ(ddp->status, PlanStatus::kOptimal) << ddp->message;
+  SmoothingControls sc = test::TestControls();
+  sc.threads = 2;
+  SmoothingOutcome out = SmoothTrajectory(p, ddp->result, sc);
+  EXPECT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  if (out.success) {
+    CheckOptions co;
+    co.kind = TrajectoryKind::kSmoothed;
+    const CheckReport report = AnalyzeTrajectory(p, out.smoothed.trajectory, co);
+    EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
+  }
+  return out;
 }
 
 TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBothTerms) {
@@ -79,26 +105,15 @@ TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBot
 // interval's rows and solves again: the plan then passes the independent checker. Without the
 // repair the planner reported ddp_only ("the smoothed trajectory failed the checker").
 TEST(SmoothingScenario, TcpBetweenTheRowsSamplesIsRepairedAndPassesTheChecker) {
-  Problem p;
-  std::string error;
-  ASSERT_TRUE(ReadScenarioFile(kDir + "scenario.json", &p, &error)) << error;
-  p.environment.sun->azimuth = 90.0 * std::numbers::pi / 180.0;
-  p.environment.sun->elevation = 30.0 * std::numbers::pi / 180.0;
-  const NodeChecks checks(p);
-  DdpControls dc;
-  dc.threads = 2;
-  const DdpOutcome ddp = SolveDdp(p, checks, dc);
-  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
-
-  SmoothingControls sc = test::TestControls();
-  sc.threads = 2;
-  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, sc);
-  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  DdpOutcome ddp;
+  const SmoothingOutcome out = SmoothVariant(
+      [](Problem* p) {
+        p->environment.sun->azimuth = 90.0 * std::numbers::pi / 180.0;
+        p->environment.sun->elevation = 30.0 * std::numbers::pi / 180.0;
+      },
+      &ddp);
+  ASSERT_TRUE(out.success);
   EXPECT_GE(out.stats.rounds, 2) << "the first round's TCP was within the tolerance everywhere";
-  CheckOptions co;
-  co.kind = TrajectoryKind::kSmoothed;
-  const CheckReport report = AnalyzeTrajectory(p, out.smoothed.trajectory, co);
-  EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
   EXPECT_LT(out.smoothed.cost_continuous.total, ddp.result.cost_continuous.total);
 }
 
@@ -107,29 +122,15 @@ TEST(SmoothingScenario, TcpBetweenTheRowsSamplesIsRepairedAndPassesTheChecker) {
 // (1.890, costlier than the seed: the stage used to give up, ddp_only). The second start with
 // the monotone barrier strategy reaches 1.648, below the seed in both terms.
 TEST(SmoothingScenario, SecondStartBeatsTheSeedWhenTheFirstDoesNot) {
-  Problem p;
-  std::string error;
-  ASSERT_TRUE(ReadScenarioFile(kDir + "scenario.json", &p, &error)) << error;
-  p.planner.constraints.shadow = false;
-  const NodeChecks checks(p);
-  DdpControls dc;
-  dc.threads = 2;
-  const DdpOutcome ddp = SolveDdp(p, checks, dc);
-  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
-
-  SmoothingControls sc = test::TestControls();
-  sc.threads = 2;
-  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, sc);
-  ASSERT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
+  DdpOutcome ddp;
+  const SmoothingOutcome out =
+      SmoothVariant([](Problem* p) { p->planner.constraints.shadow = false; }, &ddp);
+  ASSERT_TRUE(out.success);
   EXPECT_GE(out.stats.rounds, 2);
   const Cost& c = out.smoothed.cost_continuous;
   EXPECT_LT(c.total, ddp.result.cost_continuous.total);
   EXPECT_LT(c.tv, ddp.result.cost_continuous.tv);
   EXPECT_LT(c.snv, ddp.result.cost_continuous.snv);
-  CheckOptions co;
-  co.kind = TrajectoryKind::kSmoothed;
-  const CheckReport report = AnalyzeTrajectory(p, out.smoothed.trajectory, co);
-  EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
 }
 
 // With the shadow on, round 0's chassis shades the target and the re-solve with the DDP's last
