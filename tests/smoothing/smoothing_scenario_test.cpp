@@ -51,7 +51,16 @@ SmoothingOutcome SmoothVariant(const std::function<void(Problem*)>& change, DdpO
   EXPECT_EQ(ddp->status, PlanStatus::kOptimal) << ddp->message;
   SmoothingControls sc = test::TestControls();
   sc.threads = 2;
+  // Several rounds, each counting its iterations from 0: the reported progress never goes back.
+  double last = 0.0;
+  int back = 0;
+  sc.progress = [&](double f) {
+    back += f < last ? 1 : 0;
+    last = f;
+    return true;
+  };
   SmoothingOutcome out = SmoothTrajectory(p, ddp->result, sc);
+  EXPECT_EQ(back, 0) << "progress went back";
   EXPECT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
   if (out.success) {
     CheckOptions co;

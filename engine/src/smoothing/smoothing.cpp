@@ -315,7 +315,16 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   opt.deadline = start + std::chrono::duration_cast<Clock::duration>(
                              std::chrono::duration<double>(std::max(0.0, controls.time_limit_s)));
   opt.cancel = controls.cancel;
-  opt.progress = controls.progress;
+  // Each round (and the second start) counts its iterations from 0: report the largest
+  // fraction so far, so that the caller's progress never goes back (one value for every copy of
+  // the options).
+  double most_progress = 0.0;
+  if (controls.progress) {
+    opt.progress = [&progress = controls.progress, &most_progress](double f) {
+      most_progress = std::max(most_progress, f);
+      return progress(most_progress);
+    };
+  }
   opt.hessian = controls.hessian;
   opt.print_level = controls.print_level;
 
