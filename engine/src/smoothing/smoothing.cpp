@@ -217,7 +217,9 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
       changed = true;
       cold = true;
     }
-    if (!report.tcp_excess.empty() && nlp->Penalty(x.data()) <= kTcpRepairPenalty) {
+    // (Only with TCP rows to tighten: samples_per_interval ≥ 2.)
+    if (!report.tcp_excess.empty() && nlp->SamplesPerInterval() >= 2 &&
+        nlp->Penalty(x.data()) <= kTcpRepairPenalty) {
       // The rows held the tolerance at their samples but the TCP left it between them:
       // tighten those intervals' rows by the excess (and a little more) and solve again, warm.
       geometry.tcp_scale.resize(report.tcp_excess.size(), 1.0);
