@@ -50,7 +50,7 @@ double Norm2(double x, double y) { return std::sqrt(x * x + y * y); }
 double WrapAngle(double a) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  // Within a quarter turn beyond ±π... ±2.5π (the IK's q5 + π, q7 + π): a ∓ 2π is exact
+  // For |a| up to 2.5π (the IK's q5 + π, q7 + π): a ∓ 2π is exact
   // (Sterbenz: a and 2π within a factor of 2) and is what std::remainder returns there (the
   // nearest multiple of 2π is ±2π, or 0 at a = -π, which the branch below turns into π too).
   if (a > kPi && a < 2.5 * kPi) return a - kTwoPi;

@@ -118,7 +118,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       nlp.Sample(x, i, t, &q, nullptr, nullptr);
       const Eigen::Vector3d p_task = (1.0 - s) * wps[i - 1].p + s * wps[i].p;
       const double e = (TcpPose(robot, q).translation() - p_task).norm();
-      if (e > worst) {
+      if (e > worst || std::isnan(e)) {  // a NaN error sticks and fails Meets below
         worst = e;
         worst_t = t;
       }
