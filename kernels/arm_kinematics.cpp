@@ -158,11 +158,12 @@ int SolveIkFixedQ3(const SrsArm& arm, const Matrix3d& R_MF, const Vector3d& p_MF
   const double s3 = std::sin(q3);
   const Matrix3d R_23 = RotZ(c3, s3);
   const double horizontal = Norm2(s.x(), s.y());
-  const double q4_abs = std::atan2(s4_abs, c4);  // atan2(-y, x) = -atan2(y, x) exactly
+  // Both roots from one call: atan2(-y, x) = -atan2(y, x) exactly; one root (0 or π) when singular.
+  const double q4_abs = std::atan2(n_q4 == 1 ? 0.0 : s4_abs, c4);
 
   for (int i4 = 0; i4 < n_q4; ++i4) {
     const double s4 = n_q4 == 1 ? 0.0 : (i4 == 0 ? s4_abs : -s4_abs);
-    const double q4 = n_q4 == 1 ? std::atan2(0.0, c4) : (i4 == 0 ? q4_abs : -q4_abs);
+    const double q4 = i4 == 0 ? q4_abs : -q4_abs;
     const Vector3d v(-d5 * s4 * c3, -d5 * s4 * s3, d3 + d5 * c4);
     const double rho = Norm2(v.x(), v.z());
     if (rho < kAxisDistance) continue;  // wrist folded onto the shoulder: no isolated solution

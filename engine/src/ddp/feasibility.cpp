@@ -24,6 +24,16 @@ enum Count : int {
   kFeasible,
 };
 
+// The flange pose in W that waypoint `i` asks for (the TCP pose minus the tool along its z):
+// the IK's input, and the source of the node points that every IK solution reaches.
+Eigen::Isometry3d FlangeTarget(const Problem& problem, int i) {
+  const Waypoint& wp = problem.task.waypoints[i];
+  Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();
+  X_WF.linear() = wp.quat.normalized().toRotationMatrix();
+  X_WF.translation() = wp.p - problem.robot.tool_length * X_WF.linear().col(2);
+  return X_WF;
+}
+
 }  // namespace
 
 void SetCandidates(const Problem& problem, const Lattice& lattice, const LayerSpec& spec,
@@ -64,11 +74,11 @@ void SolveLayerIk(const Problem& problem, const LayerSpec& spec, const Executor&
                   LayerScratch* s, const StopToken* stop) {
   const RobotModel& robot = problem.robot;
   const kern::SrsArm arm = robot.Arm();
-  const Waypoint& wp = problem.task.waypoints[spec.waypoint];
+  const Eigen::Isometry3d X_WF = FlangeTarget(problem, spec.waypoint);
   kern::IkBatchTask task;
-  task.R_WF = wp.quat.normalized().toRotationMatrix();
-  task.p_WF = wp.p - robot.tool_length * task.R_WF.col(2);
-  task.q3 = wp.q3;
+  task.R_WF = X_WF.linear();
+  task.p_WF = X_WF.translation();
+  task.q3 = problem.task.waypoints[spec.waypoint].q3;
   task.R_BM = robot.X_BM.linear();
   task.p_BM = robot.X_BM.translation();
   kern::IkTableView view;
@@ -102,15 +112,17 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
   constexpr int kWrist = static_cast<int>(ArmPoint::kWrist);
   constexpr int kFlange = static_cast<int>(ArmPoint::kFlange);
   constexpr int kTcp = static_cast<int>(ArmPoint::kTcp);
-  // The waypoint's wrist centre, flange and TCP in W (the IK's input, SolveLayerIk).
+  // The waypoint's wrist centre, flange and TCP in W (the IK's input, SolveLayerIk), and the
+  // points fixed in B.
   std::array<Eigen::Vector3d, kArmPointCount> task_W{};
   {
-    const Waypoint& wp = problem.task.waypoints[spec.waypoint];
-    const Eigen::Matrix3d R_WF = wp.quat.normalized().toRotationMatrix();
-    task_W[kFlange] = wp.p - robot.tool_length * R_WF.col(2);
-    task_W[kWrist] = task_W[kFlange] - arm.d_wf * R_WF.col(2);
-    task_W[kTcp] = wp.p;
+    const Eigen::Isometry3d X_WF = FlangeTarget(problem, spec.waypoint);
+    task_W[kFlange] = X_WF.translation();
+    task_W[kWrist] = task_W[kFlange] - arm.d_wf * X_WF.linear().col(2);
+    task_W[kTcp] = problem.task.waypoints[spec.waypoint].p;
   }
+  const Eigen::Vector3d p_BMount = X_BM.translation();
+  const Eigen::Vector3d p_BS = X_BM * p_MS;
 
   s->verdicts.Begin(s->candidates, exec);
   exec.For(0, static_cast<int>(s->candidates.size()), kPoseGrain, [&](int b, int e, int slot) {
@@ -155,8 +167,8 @@ void CheckLayerNodes(const Problem& problem, const NodeChecks& checks, const Lay
       const Eigen::Isometry3d X_BW = X_WB.inverse(Eigen::Isometry);
       std::array<Eigen::Vector3d, kArmPointCount> p_B;
       std::array<Eigen::Vector3d, kArmPointCount> p_W;
-      p_B[kMount] = X_BM.translation();
-      p_B[kShoulder] = X_BM * p_MS;
+      p_B[kMount] = p_BMount;
+      p_B[kShoulder] = p_BS;
       p_W[kMount] = X_WM.translation();
       p_W[kShoulder] = X_WM * p_MS;
       for (const int a : {kWrist, kFlange, kTcp}) {

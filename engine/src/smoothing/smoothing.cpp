@@ -153,6 +153,14 @@ Trajectory SampleTrajectory(const Problem& problem, const SmoothingNlp& nlp,
   return tr;
 }
 
+// A stop requested now (cancel flag or deadline): recorded in the outcome as Ipopt would.
+bool Stopped(const IpoptRunOptions& opt, SmoothingOutcome* out) {
+  if (!RequestedStop(opt, &out->cancelled, &out->time_limit)) return false;
+  out->smoothed.solver = {"User_Requested_Stop", out->stats.iterations,
+                          StopMessage(out->cancelled)};
+  return true;
+}
+
 // One attempt: round 0 cold from the seed, then the rounds the validation asks for. Fills *out
 // (its seed_cost must be set; stats are accumulated).
 void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingControls& controls,
@@ -160,11 +168,6 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
                  const std::vector<double>& seed_x, SmoothingOutcome* out_ptr) {
   SmoothingOutcome& out = *out_ptr;
   std::vector<double> x = seed_x;
-  const auto stopped = [&] {
-    if (!RequestedStop(opt, &out.cancelled, &out.time_limit)) return false;
-    out.smoothed.solver = {"User_Requested_Stop", out.stats.iterations, StopMessage(out.cancelled)};
-    return true;
-  };
   // Round 0 solves cold from the seed, with elastic TCP tolerance rows and the arm's shadow
   // rows. Later rounds add what the validation asks for: geometry rows that came near contact
   // (warm: from the previous solution with its multipliers, new rows at 0), or, when a rover
@@ -179,7 +182,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   bool restart_cold = false;
   std::string history;  // what earlier rounds ended with, for the message
   for (int round = 0; round < kMaxRounds; ++round) {
-    if (round > 0 && stopped()) return;
+    if (round > 0 && Stopped(opt, &out)) return;
     auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
     next->SetThreads(controls.threads);
     std::vector<double> x_start = next->StartPoint();
@@ -344,12 +347,7 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     Normalize(&geometry.forbidden_rows);
   }
 
-  const auto stopped = [&] {
-    if (!RequestedStop(opt, &out.cancelled, &out.time_limit)) return false;
-    out.smoothed.solver = {"User_Requested_Stop", out.stats.iterations, StopMessage(out.cancelled)};
-    return true;
-  };
-  if (stopped()) return finish();
+  if (Stopped(opt, &out)) return finish();
 
   // The rounds from the seed; when they converge to a validated point that costs more than the
   // seed (a worse local optimum), once more with the monotone barrier strategy, whose path
@@ -358,15 +356,10 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   if (out.lost_to_seed && !out.cancelled && !out.time_limit) {
     SmoothingOutcome second;
     second.seed_cost = out.seed_cost;
+    second.stats = out.stats;  // SolveRounds adds the second start's rounds to these
     IpoptRunOptions opt2 = opt;
     opt2.monotone_mu = true;
     SolveRounds(problem, seed, controls, opt2, geometry, seed_x, &second);
-    second.stats.iterations += out.stats.iterations;
-    second.stats.time_solver_s += out.stats.time_solver_s;
-    second.stats.time_evaluations_s += out.stats.time_evaluations_s;
-    second.stats.evaluations += out.stats.evaluations;
-    second.stats.rounds += out.stats.rounds;
-    second.smoothed.solver.iterations = second.stats.iterations;
     if (second.success) {
       out = std::move(second);
     } else {
