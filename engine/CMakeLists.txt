@@ -41,6 +41,7 @@ add_library(owb_engine STATIC
   src/check/checker.cpp
   src/smoothing/bspline.cpp
   src/smoothing/base_path.cpp
+  src/smoothing/shadow_planes.cpp
   src/smoothing/smoothing_nlp.cpp
   src/smoothing/smoothing_eval.cpp
   src/smoothing/smoothing_geometry.cpp

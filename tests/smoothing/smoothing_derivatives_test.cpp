@@ -180,35 +180,59 @@ TEST(SmoothingDerivatives, RoverBodiesVsObstacles) {
   EXPECT_TRUE(CheckDerivatives(nlp, 5e-3).count(RowKind::kCollision));
 }
 
-TEST(SmoothingDerivatives, ShadowRowsAtTheLastWaypoint) {
-  // The target beside the rover's last pose and a low sun behind the robot: the ray passes
-  // near the arm. The arm bodies are capsules and cylinders against a segment: exact
-  // primitive distances, checked at the tight tolerance.
+int RowsOfKind(const SmoothingNlp& nlp, RowKind kind) {
+  int n = 0;
+  for (int r = 0; r < nlp.ConstraintCount(); ++r) n += nlp.KindOfRow(r) == kind ? 1 : 0;
+  return n;
+}
+
+// Four waypoints along x, the base ending at (0.2, 0.015, 0.15), and a low sun from the
+// west-south-west onto a target on the ground at `target`.
+Problem ShadowLineProblem(const Eigen::Vector3d& target) {
   Problem p = test::LineProblem(4);
   p.planner.smoothing.samples_per_interval = 3;
-  p.environment.target = Eigen::Vector3d(1.2, 0.4, 0.0);
+  p.environment.target = target;
   p.environment.sun = Sun{};
   p.environment.sun->azimuth = 4.2;
   p.environment.sun->elevation = 0.45;
-  const std::vector<BasePose2> bases = {
-      {0.0, 0.0, 0.0}, {0.1, 0.0, 0.0}, {0.1, 0.0, 0.15}, {0.2, 0.015, 0.15}};
+  return p;
+}
+const std::vector<BasePose2> kShadowLineBases = {
+    {0.0, 0.0, 0.0}, {0.1, 0.0, 0.0}, {0.1, 0.0, 0.15}, {0.2, 0.015, 0.15}};
+
+TEST(SmoothingDerivatives, ShadowRowsAtTheLastWaypoint) {
+  // The target beside the rover's last pose: the ray passes near the arm. The arm bodies are
+  // capsules and cylinders against a segment: exact primitive distances. The rover's planes,
+  // chosen at the seed's last base pose, give rows on (x, y, h) of that waypoint (a plane and
+  // a turning vertex). Both checked at the tight tolerance.
+  const Problem p = ShadowLineProblem(Eigen::Vector3d(1.2, 0.4, 0.0));
   const CollisionModel collision(p.robot, p.environment, p.planner);
   ASSERT_TRUE(collision.ShadowActive());
   SmoothingGeometry g;
   g.collision = &collision;
   g.elastic_tcp = 10.0;  // slack columns and the penalty gradient are checked too
-  const SmoothingNlp nlp(p, test::RawSeed(p, bases), g);
+  g.rover_planes_at = Eigen::Vector3d(0.2, 0.015, 0.15);
+  ASSERT_TRUE(RoverShadowPlanesExist(p, collision, *g.rover_planes_at));
+  const SmoothingNlp nlp(p, test::RawSeed(p, kShadowLineBases), g);
   EXPECT_GT(nlp.VariableCount(), nlp.SlackBegin());
-  int shadow_rows = 0;
-  for (int r = 0; r < nlp.ConstraintCount(); ++r)
-    shadow_rows += nlp.KindOfRow(r) == RowKind::kShadow;
-  int arm_bodies = 0;  // the rover's shadow is kept by fixing the last configuration instead
+  int arm_bodies = 0;
   for (int b : collision.ShadowBodies()) {
     arm_bodies += p.robot.bodies[b].attachment == Attachment::kArm;
   }
-  EXPECT_EQ(shadow_rows, arm_bodies);
-  EXPECT_GT(shadow_rows, 0);
-  EXPECT_TRUE(CheckDerivatives(nlp).count(RowKind::kShadow));
+  EXPECT_EQ(RowsOfKind(nlp, RowKind::kShadow), arm_bodies);
+  EXPECT_GT(arm_bodies, 0);
+  EXPECT_GT(RowsOfKind(nlp, RowKind::kRoverShadow), 0);
+  const std::set<RowKind> seen = CheckDerivatives(nlp);
+  EXPECT_TRUE(seen.count(RowKind::kShadow));
+  EXPECT_TRUE(seen.count(RowKind::kRoverShadow));
+  // At the seed every rover row holds: the planes were chosen there with the clearance.
+  std::vector<double> gv(static_cast<std::size_t>(nlp.ConstraintCount()));
+  nlp.Constraints(nlp.StartPoint().data(), gv.data());
+  for (int r = 0; r < nlp.ConstraintCount(); ++r) {
+    if (nlp.KindOfRow(r) == RowKind::kRoverShadow) {
+      EXPECT_GE(gv[r], kShadowClearance);
+    }
+  }
 }
 
 TEST(SmoothingDerivatives, ArcModelWithRectangleFootprint) {

@@ -37,6 +37,14 @@ void PlanAnalog1PaperDdp(Problem* p, DdpOutcome* ddp) {
   ASSERT_EQ(ddp->status, PlanStatus::kOptimal) << ddp->message;
 }
 
+// The change of a variant that moves the sun (degrees).
+std::function<void(Problem*)> SunAt(double azimuth_deg, double elevation_deg) {
+  return [=](Problem* p) {
+    p->environment.sun->azimuth = azimuth_deg * std::numbers::pi / 180.0;
+    p->environment.sun->elevation = elevation_deg * std::numbers::pi / 180.0;
+  };
+}
+
 // A variant of analog1_paper planned with every constraint of the variant (DDP at 2 threads)
 // and smoothed at 2 threads; the smoothed trajectory must succeed and pass the checker.
 SmoothingOutcome SmoothVariant(const std::function<void(Problem*)>& change, DdpOutcome* ddp) {
@@ -115,12 +123,7 @@ TEST(SmoothingScenario, Analog1PaperWithoutTheShadowPassesTheCheckerAndLowersBot
 // repair the planner reported ddp_only ("the smoothed trajectory failed the checker").
 TEST(SmoothingScenario, TcpBetweenTheRowsSamplesIsRepairedAndPassesTheChecker) {
   DdpOutcome ddp;
-  const SmoothingOutcome out = SmoothVariant(
-      [](Problem* p) {
-        p->environment.sun->azimuth = 90.0 * std::numbers::pi / 180.0;
-        p->environment.sun->elevation = 30.0 * std::numbers::pi / 180.0;
-      },
-      &ddp);
+  const SmoothingOutcome out = SmoothVariant(SunAt(90.0, 30.0), &ddp);
   ASSERT_TRUE(out.success);
   EXPECT_GE(out.stats.rounds, 2) << "the first round's TCP was within the tolerance everywhere";
   EXPECT_LT(out.smoothed.cost_continuous.total, ddp.result.cost_continuous.total);
@@ -142,10 +145,24 @@ TEST(SmoothingScenario, SecondStartBeatsTheSeedWhenTheFirstDoesNot) {
   EXPECT_LT(c.snv, ddp.result.cost_continuous.snv);
 }
 
-// With the shadow on, round 0's chassis shades the target and the re-solve with the DDP's last
-// configuration fixed is locally infeasible (docs/smoothing.md): its restoration phase stalls
-// and is stopped then, well before the iteration cap (it used to run into it: 568 iterations,
-// about 9 s), and the outcome says both.
+// A low sun from the south-west (215°, 27°): the DDP's last pose is lit, round 0's is not
+// (the chassis and a wheel in the ray). The re-solve with the rover's shadow planes keeps the
+// target lit and passes the checker, below the DDP's cost. Before the planes, the fallback was
+// the DDP's last configuration fixed, and that round kept TCP slack: ddp_only.
+TEST(SmoothingScenario, RoverShadowPlanesKeepTheTargetLit) {
+  DdpOutcome ddp;
+  const SmoothingOutcome out = SmoothVariant(SunAt(215.0, 27.0), &ddp);
+  ASSERT_TRUE(out.success) << out.smoothed.solver.message;
+  EXPECT_GE(out.stats.rounds, 2) << "round 0 kept the target lit by itself";
+  const Cost& c = out.smoothed.cost_continuous;
+  EXPECT_LT(c.total, ddp.result.cost_continuous.total);
+}
+
+// With the shadow on, round 0's chassis shades the target; the re-solve with the rover's shadow
+// planes and then the one with the DDP's last configuration fixed are locally infeasible
+// (docs/smoothing.md): their restoration phases stall and are stopped then, well before the
+// iteration cap (the fixed end used to run into it: 568 iterations, about 9 s), and the outcome
+// says so.
 TEST(SmoothingScenario, Analog1PaperWithTheShadowStopsAStalledRestoration) {
   Problem p;
   DdpOutcome ddp;
@@ -164,9 +181,10 @@ TEST(SmoothingScenario, Analog1PaperWithTheShadowStopsAStalledRestoration) {
   // The message names the body in the ray (round 0's chassis, about 0.2 m deep).
   EXPECT_NE(m.find("(chassis 0."), std::string::npos) << m;
   EXPECT_NE(m.find(" m inside the ray"), std::string::npos) << m;
+  EXPECT_NE(m.find("shadow planes"), std::string::npos) << m;
   EXPECT_NE(m.find("restoration phase stalled"), std::string::npos) << m;
-  EXPECT_EQ(out.stats.rounds, 2);
-  // Round 0 takes about 60 iterations; the stalled re-solve stops after its restoration phase
+  EXPECT_EQ(out.stats.rounds, 3);
+  // Round 0 takes about 70 iterations; each stalled re-solve stops after its restoration phase
   // made no progress for 50, far from round 0 + max_iter.
   EXPECT_LT(out.stats.iterations, p.planner.smoothing.ipopt.max_iter);
 }

@@ -26,7 +26,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kMaxRounds = 4;                  // solve rounds adding geometry rows
+constexpr int kMaxRounds = 6;                  // solve rounds: geometry rows, the shadow steps
 constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
 constexpr double kForbiddenActivation = 0.5;   // m
 constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP tolerance slacks
@@ -170,17 +170,34 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   std::vector<double> x = seed_x;
   // Round 0 solves cold from the seed, with elastic TCP tolerance rows and the arm's shadow
   // rows. Later rounds add what the validation asks for: geometry rows that came near contact
-  // (warm: from the previous solution with its multipliers, new rows at 0), or, when a rover
-  // body shades the target, the seed's last configuration fixed (cold, from the seed).
+  // (warm: from the previous solution with its multipliers, new rows at 0). When a rover body
+  // shades the target, two steps follow, each cold from the seed: the rover_shadow rows, each
+  // body's plane chosen at the seed's last base pose (which the DDP checked); then, if that
+  // shades too, does not converge or fails the validation, the seed's last configuration fixed.
   SmoothingGeometry geometry = initial_geometry;
   geometry.shadow = true;
   geometry.elastic_tcp = kElasticTcpWeight;
+  const Q& ddp_end = seed.trajectory.q.back();  // the DDP checked its shadow
+  const Eigen::Vector3d seed_end(ddp_end[0], ddp_end[1], ddp_end[2]);
+  // Whether any rover body gets planes there (else a shading round goes to the fixed end).
+  const bool rover_planes = geometry.collision != nullptr &&
+                            RoverShadowPlanesExist(problem, *geometry.collision, seed_end);
   std::unique_ptr<SmoothingNlp> nlp;
   IpoptRun run;
   ValidationReport report;
   IpoptMultipliers warm;
   bool restart_cold = false;
   std::string history;  // what earlier rounds ended with, for the message
+  // The last shadow step, from the planes to the fixed end: true when it was taken.
+  const auto fix_end = [&](int round, const std::string& why) {
+    if (geometry.fix_last || !geometry.rover_planes_at) return false;
+    history += "round " + std::to_string(round) + " with the rover's shadow planes " + why +
+               ", re-solved with the seed's last configuration fixed; ";
+    geometry.rover_planes_at.reset();
+    geometry.fix_last = true;
+    restart_cold = true;
+    return true;
+  };
   for (int round = 0; round < kMaxRounds; ++round) {
     if (round > 0 && Stopped(opt, &out)) return;
     auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
@@ -202,21 +219,33 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.stats.constraints = nlp->ConstraintCount();
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
     ++out.stats.rounds;
-    if (!run.returned_point || !run.converged) break;
+    if (!run.returned_point || !run.converged) {
+      if (!run.cancelled && !run.time_limit &&
+          fix_end(round,
+                  "ended " + run.status + (run.message.empty() ? "" : " (" + run.message + ")"))) {
+        continue;
+      }
+      break;
+    }
     x = run.x;
     report = ValidateSmoothed(problem, *nlp, x, geometry);
     const bool more_rows = !report.missing_collision.empty() || !report.missing_forbidden.empty();
     bool changed = more_rows;
     bool cold = false;
     if (report.shadow_failed && !geometry.fix_last) {
-      // The arm bodies have shadow rows, so a rover body shades the target: fix the last
-      // configuration to the seed's, which the DDP checked, and solve again from the seed.
+      // The arm bodies have exact shadow rows, so a rover body shades the target.
       const std::string phrase = ShadowPhrase(report);
-      history += "round " + std::to_string(round) + " shades the target (" +
-                 (phrase.empty() ? "" : phrase + ", ") + "cost " +
-                 std::to_string(nlp->CostParts(x.data()).total) +
-                 "), re-solved with the seed's last configuration fixed; ";
-      geometry.fix_last = true;
+      const std::string shades = "shades the target (" + (phrase.empty() ? "" : phrase + ", ") +
+                                 "cost " + std::to_string(nlp->CostParts(x.data()).total) + ")";
+      if (rover_planes && !geometry.rover_planes_at) {
+        history += "round " + std::to_string(round) + " " + shades +
+                   ", re-solved with shadow planes for the rover at the seed's last pose; ";
+        geometry.rover_planes_at = seed_end;
+      } else if (!fix_end(round, shades)) {
+        history += "round " + std::to_string(round) + " " + shades +
+                   ", re-solved with the seed's last configuration fixed; ";
+        geometry.fix_last = true;
+      }
       changed = true;
       cold = true;
     }
@@ -231,6 +260,10 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
         if (r > 0.0) geometry.tcp_scale[i] *= kTcpRepairShrink / (r * r);
       }
       changed = true;
+    }
+    if (!report.violations.empty() && !changed) {
+      const Violation& v = report.violations.front();
+      changed = cold = fix_end(round, "fails validation (" + v.constraint + ", " + v.detail + ")");
     }
     if (report.violations.empty() || !changed) break;
     restart_cold = cold;

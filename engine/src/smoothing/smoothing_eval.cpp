@@ -184,6 +184,9 @@ void SmoothingNlp::EvalBlock(const Block& b, const double* x, double* g, double*
     case RowKind::kShadow:
       EvalShadow(b, x, g, jac, slot);
       break;
+    case RowKind::kRoverShadow:
+      EvalRoverShadow(b, x, g, jac);
+      return;
     default:
       return;  // linear rows are not blocks
   }

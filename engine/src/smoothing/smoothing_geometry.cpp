@@ -143,6 +143,13 @@ void SmoothingNlp::ResizeGeometryScratch() {
   }
 }
 
+bool RoverShadowPlanesExist(const Problem& problem, const CollisionModel& collision,
+                            const Eigen::Vector3d& base) {
+  return !RoverShadowRows(problem.robot, collision, BasePose(base.x(), base.y(), base.z()),
+                          kShadowClearance + kGeometrySafety)
+              .empty();
+}
+
 void SmoothingNlp::AddGeometryRows(RowKind kind, const std::vector<GeometryRowSpec>& rows,
                                    double lo) {
   std::size_t k = 0;
@@ -178,6 +185,18 @@ void SmoothingNlp::BuildGeometryBlocks() {
         blocks_[AddBlock(RowKind::kShadow, n_wp_ - 1, static_cast<int>(shadow_bodies_.size()),
                          false, kShadowClearance + kGeometrySafety, kInfinity)];
     b.s = 1.0;
+  }
+  rover_shadow_.clear();
+  if (geometry_.collision != nullptr && geometry_.shadow && !geometry_.fix_last &&
+      geometry_.rover_planes_at) {
+    const Eigen::Vector3d& at = *geometry_.rover_planes_at;
+    rover_shadow_ =
+        RoverShadowRows(problem_.robot, *geometry_.collision, BasePose(at.x(), at.y(), at.z()),
+                        kShadowClearance + kGeometrySafety);
+  }
+  if (!rover_shadow_.empty()) {
+    AddBlock(RowKind::kRoverShadow, n_wp_ - 1, static_cast<int>(rover_shadow_.size()), true,
+             kShadowClearance + kGeometrySafety, kInfinity);
   }
 }
 
@@ -262,6 +281,25 @@ void SmoothingNlp::EvalShadow(const Block& b, const double* x, double* g, double
     Eigen::Matrix<double, 1, kDof> dq = Eigen::Matrix<double, 1, kDof>::Zero();
     BodyTerms(problem_.robot, shadow_bodies_[r], -1.0, d.s_a, d.p_a_W, d.normal_W, pts, J, &dq);
     ChainQ(p, dq.data(), jac + static_cast<std::ptrdiff_t>(r) * kIntervalVars);
+  }
+}
+
+void SmoothingNlp::EvalRoverShadow(const Block& b, const double* x, double* g, double* jac) const {
+  const double* z = x + static_cast<std::ptrdiff_t>(3 * b.interval);  // x, y, h of the last base
+  const double c = std::cos(z[2]);
+  const double s = std::sin(z[2]);
+  for (int r = 0; r < b.rows; ++r) {
+    const RoverShadowRow& row = rover_shadow_[static_cast<std::size_t>(r)];
+    const Eigen::Vector3d& p = row.p_B;
+    const Eigen::Vector3d& n = row.plane.n;
+    const double rx = c * p.x() - s * p.y();  // R(h) p_B
+    const double ry = s * p.x() + c * p.y();
+    g[r] = n.x() * (z[0] + rx) + n.y() * (z[1] + ry) + n.z() * p.z() - row.plane.c;
+    if (jac == nullptr) continue;
+    double* j = jac + static_cast<std::ptrdiff_t>(kWaypointBaseVars) * r;
+    j[0] = n.x();
+    j[1] = n.y();
+    j[2] = n.y() * rx - n.x() * ry;  // d(R(h) p_B)/dh = ẑ × R(h) p_B
   }
 }
 

@@ -32,7 +32,8 @@ const char* RowKindName(RowKind k) {
                                                                     "forbidden_area",
                                                                     "shadow",
                                                                     "base_acceleration",
-                                                                    "base_heading_acceleration"};
+                                                                    "base_heading_acceleration",
+                                                                    "rover_shadow"};
   return kNames[static_cast<int>(k)];
 }
 
@@ -258,6 +259,11 @@ int SmoothingNlp::AddBlock(RowKind kind, int interval, int rows, bool base_only,
     b.nvars = kBaseAccelerationVars;
     for (int r = 0; r < b.nvars; ++r) vars[r] = 3 * (interval - 1) + r;
   }
+  if (kind == RowKind::kRoverShadow) {
+    // The base of waypoint `interval` (the end of the interval).
+    b.nvars = kWaypointBaseVars;
+    for (int r = 0; r < b.nvars; ++r) vars[r] = 3 * interval + r;
+  }
   block_vars_.insert(block_vars_.end(), vars.begin(), vars.begin() + b.nvars);
   n_rows_ += rows;
   n_jac_ += rows * b.nvars;
@@ -341,6 +347,10 @@ std::vector<RowKey> SmoothingNlp::RowKeys() const {
         case RowKind::kShadow:
           key.a = 0;
           key.b = shadow_bodies_[r];
+          break;
+        case RowKind::kRoverShadow:
+          key.a = 0;
+          key.b = r;
           break;
         default:
           key.a = b.interval;

@@ -24,12 +24,17 @@
 //   forbidden       the same for a footprint point's forbidden-set signed distance ≥ clearance
 //   shadow          at the last waypoint, per arm body: signed distance to the shadow ray
 //                   (target → sun) ≥ kShadowClearance
+//   rover_shadow    at the last waypoint, per rover body and vertex of a polytope around it
+//                   (only with SmoothingGeometry::rover_planes_at): the vertex's distance
+//                   beyond the body's plane, which separates it from the ray there
+//                   (shadow_planes.hpp), ≥ kShadowClearance
 // Joint position limits are bounds on the control points (convex hull).
 #pragma once
 
 #include <compare>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +43,7 @@
 #include "robot/robot_kinematics.hpp"
 #include "smoothing/base_path.hpp"
 #include "smoothing/bspline.hpp"
+#include "smoothing/shadow_planes.hpp"
 
 namespace owb {
 
@@ -63,8 +69,9 @@ enum class RowKind : std::uint8_t {
   kShadow,
   kBaseAcceleration,         ///< signed path speed difference at an interior waypoint
   kBaseHeadingAcceleration,  ///< heading rate difference at an interior waypoint (linear)
+  kRoverShadow,              ///< a rover body's polytope vertex beyond its shadow plane
 };
-inline constexpr int kRowKindCount = 16;
+inline constexpr int kRowKindCount = 17;
 const char* RowKindName(RowKind k);
 
 /// One geometry row on `interval` (1..N-1) for `index`: collision, a pair of
@@ -100,10 +107,14 @@ struct SmoothingGeometry {
   /// constraint active) did not keep the target lit.
   bool fix_last = false;
   /// Add the shadow rows of the arm bodies (when `collision` has the shadow constraint
-  /// active). Rover bodies get none: with rows for them (exact box/cylinder–segment distances,
-  /// or those of capsules around the bodies, elastic or not) Ipopt did not converge on
-  /// analog1_paper; a rover that shades the target is left to fix_last.
+  /// active). Rover bodies get no exact rows: with them (box/cylinder–segment distances, or
+  /// those of capsules around the bodies, elastic or not) Ipopt did not converge on
+  /// analog1_paper. They get the rover_shadow rows instead when rover_planes_at is set.
   bool shadow = true;
+  /// With `shadow` and the shadow constraint active: the rover_shadow rows, each rover body's
+  /// plane chosen at this last base pose (x, y, h; the seed's, which the DDP checked). A body
+  /// whose polytope no plane separates from the ray there by kShadowClearance gets none.
+  std::optional<Eigen::Vector3d> rover_planes_at;
   /// > 0: the TCP tolerance rows are elastic, g_r(x) - s_r ≤ 1 with a slack variable
   /// s_r ≥ 0 each, and the objective adds this weight times Σ s_r (an exact ℓ1 penalty for a
   /// weight above the rows' multipliers). The seed spline leaves the task path between
@@ -136,6 +147,11 @@ struct RowKey {
 /// Points of the base footprint in B tested against the forbidden areas: the origin for
 /// `point`; the envelope's perimeter every ≤ 0.1 m (corners included) for `rectangle`.
 std::vector<Eigen::Vector2d> FootprintPoints(const Problem& problem);
+
+/// Whether SmoothingGeometry::rover_planes_at = `base` (x, y, h) gives the NLP any rover_shadow
+/// row: a rover body whose polytope a plane separates from the shadow ray there.
+bool RoverShadowPlanesExist(const Problem& problem, const CollisionModel& collision,
+                            const Eigen::Vector3d& base);
 
 /// Minimum clearance of a footprint point from the forbidden set, m (the boundary is forbidden).
 inline constexpr double kForbiddenClearance = 1e-6;
@@ -222,6 +238,7 @@ class SmoothingNlp {
   void EvalCollision(const Block& b, const double* x, double* g, double* jac, int slot) const;
   void EvalForbidden(const Block& b, const double* x, double* g, double* jac, int slot) const;
   void EvalShadow(const Block& b, const double* x, double* g, double* jac, int slot) const;
+  void EvalRoverShadow(const Block& b, const double* x, double* g, double* jac) const;
   /// Cost of interval i with its gradient on the 34 interval variables (may be null).
   [[nodiscard]] Cost IntervalCost(const double* x, int interval, double* grad34) const;
 
@@ -249,6 +266,7 @@ class SmoothingNlp {
   std::unique_ptr<Executor> executor_;
   std::vector<Eigen::Vector2d> footprint_;
   std::vector<int> shadow_bodies_;                              // robot bodies with a shadow row
+  std::vector<RoverShadowRow> rover_shadow_;                    // one per rover_shadow row
   std::vector<std::unique_ptr<CollisionData>> collision_data_;  // one per evaluation thread
   mutable std::vector<std::vector<double>> softmin_scratch_;    // per slot: (m, sum) per row
   mutable std::vector<double> g_scratch_;     // block values while computing the Jacobian

@@ -19,6 +19,7 @@ constexpr double kLimitSafety = 1e-7;
 constexpr double kGeometrySafety = 1e-7;
 constexpr int kIntervalVars = 34;
 constexpr int kBaseVars = 6;
+constexpr int kWaypointBaseVars = 3;      // the base variables of one waypoint
 constexpr int kBaseAccelerationVars = 9;  // the base variables of three consecutive waypoints
 
 inline double Shrunk(double limit) { return limit * (1.0 - kLimitSafety); }
