@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <string>
 
+#include "check/checker.hpp"
 #include "io/result_writer.hpp"
 #include "io/scenario_reader.hpp"
 #include "planner/planner.hpp"
@@ -54,6 +57,31 @@ TEST(CheckCli, ExitCodes) {
   EXPECT_EQ(
       RunCheck(::testing::TempDir() + "no_such_scenario.json", Write(plan, "check_cli_ok2.json")),
       2);
+}
+
+// With `arc` the smoothed base moves on arcs between the output samples. The checker used to
+// read it as linear between them, recomputed I_TV 1.3e-6 relative off the written value, and
+// `optiwb check` failed an `optimal` plan whose own verdict was pass (the planner did not
+// compare costs). Now the checker follows the arc, and the planner's verdict on a smoothed
+// plan is CheckPlanResult's: the plan read back from its file passes with costs equal to 1e-12.
+TEST(CheckCli, ArcPlanPassesAsWritten) {
+  Problem problem;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioFile(kScenario, &problem, &error)) << error;
+  problem.planner.base_motion = BaseMotion::kArc;
+  const Eigen::Vector3d last = problem.task.waypoints.back().p;
+  problem.environment.target = Eigen::Vector3d(last.x() + 0.3, last.y() + 0.2, 0.0);
+  PlanControls controls;
+  controls.threads = 1;
+  const PlanResult plan = Plan(problem, controls);
+  ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.message;
+  PlanResult back;
+  ASSERT_TRUE(ReadResultFile(Write(plan, "check_cli_arc.json"), &back, &error)) << error;
+  const PlanCheckReport report = CheckPlanResult(problem, back);
+  EXPECT_EQ(report.verdict.verdict, "pass");
+  for (const CostComparison& c : report.costs) {
+    EXPECT_NEAR(c.recomputed, c.written, 1e-12 * std::max(1.0, std::abs(c.written))) << c.name;
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "check/check_sampling.hpp"
 #include "robot/robot_kinematics.hpp"
 #include "robot/robot_model.hpp"
 
@@ -376,6 +377,55 @@ TEST(Checker, SnvOfALinearAndAHermiteTrajectory) {
   EXPECT_EQ(tight.Row("joint_velocity")->where, "a7 (qd)");
   p.robot.joints[6].v_max = 1.5 * a - 0.01;
   ExpectOnly(AnalyzeTrajectory(p, smooth), "joint_velocity");
+}
+
+TEST(Checker, ArcBaseBetweenSamplesFollowsTheArc) {
+  // A base on a circle of radius 0.3125 m (heading 0.3 + 0.8 t, 0.25 m/s, backwards too),
+  // sampled at 5 Hz: between samples the `arc` interpolant is the circle to rounding; read
+  // linearly the chord sags up to R(1 - cos(0.08)) = 1.0 mm.
+  for (const double v : {0.25, -0.25}) {
+    const double w = 0.8;
+    const auto base = [&](double t, Q* q, Q* qd) {
+      const double h = 0.3 + w * t;
+      (*q)[0] = v / w * (std::sin(h) - std::sin(0.3));
+      (*q)[1] = v / w * (std::cos(0.3) - std::cos(h));
+      (*q)[2] = h;
+      (*qd)[0] = v * std::cos(h);
+      (*qd)[1] = v * std::sin(h);
+      (*qd)[2] = w;
+    };
+    Trajectory traj;
+    for (int k = 0; k <= 5; ++k) {
+      Q q{};
+      Q qd{};
+      base(0.2 * k, &q, &qd);
+      traj.t.push_back(0.2 * k);
+      traj.q.push_back(q);
+      traj.qd.push_back(qd);
+      traj.qdd.push_back(Q{});
+    }
+    const check::Interpolant arc(traj, true, true);
+    const check::Interpolant linear(traj, true, false);
+    double arc_error = 0.0;
+    double linear_error = 0.0;
+    for (int k = 0; k <= 100; ++k) {
+      const double t = 0.01 * k;
+      Q exact{};
+      Q exact_qd{};
+      base(t, &exact, &exact_qd);
+      Q q{};
+      Q qd{};
+      arc.Evaluate(t, &q, &qd);
+      for (int j = 0; j < 3; ++j) {
+        arc_error = std::max(arc_error, std::abs(q[j] - exact[j]));
+        arc_error = std::max(arc_error, std::abs(qd[j] - exact_qd[j]));
+      }
+      linear.Evaluate(t, &q, &qd);
+      linear_error = std::max(linear_error, std::hypot(q[0] - exact[0], q[1] - exact[1]));
+    }
+    EXPECT_LT(arc_error, 1e-12);
+    EXPECT_GT(linear_error, 5e-4);
+  }
 }
 
 TEST(Checker, MalformedTrajectoryIsAnInputError) {

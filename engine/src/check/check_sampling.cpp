@@ -78,8 +78,8 @@ std::string ValidateTrajectory(const Problem& problem, const Trajectory& traj) {
   return "";
 }
 
-Interpolant::Interpolant(const Trajectory& traj, bool hermite_arm)
-    : traj_(traj), hermite_(hermite_arm && !traj.qd.empty()) {}
+Interpolant::Interpolant(const Trajectory& traj, bool hermite_arm, bool arc_base)
+    : traj_(traj), hermite_(hermite_arm && !traj.qd.empty()), arc_(arc_base) {}
 
 void Interpolant::Evaluate(double t, Q* q, Q* qd) const {
   const std::vector<double>& ts = traj_.t;
@@ -106,6 +106,25 @@ void Interpolant::Evaluate(double t, Q* q, Q* qd) const {
       (*q)[j] = s == 1.0 ? q1[j] : q0[j] + s * dq;
       (*qd)[j] = dq / dt;
     }
+  }
+  if (arc_) {
+    // The arc from sample k to k+1: heading h0 + 2δs, constant speed, so
+    // p(s) = p0 + L·(sin(δs)/δ)·u(h0 + δs) and ṗ = L·u(h0 + 2δs)/Δt, with u(a) = (cos a, sin a)
+    // and the signed path length L from the chord d: d = L·(sin δ/δ)·u(h0 + δ).
+    const double delta = 0.5 * kern::WrapAngle(q1[2] - q0[2]);
+    const double mid = q0[2] + delta;
+    const double chord = std::cos(mid) * (q1[0] - q0[0]) + std::sin(mid) * (q1[1] - q0[1]);
+    const bool straight = std::abs(delta) < 1e-9;
+    const double path = straight ? chord : chord * delta / std::sin(delta);
+    const double along = straight ? s * path : path * std::sin(delta * s) / delta;
+    const double h_pos = q0[2] + delta * s;
+    const double h_vel = q0[2] + 2.0 * delta * s;
+    if (s < 1.0) {  // at s = 1 the sample itself
+      (*q)[0] = q0[0] + along * std::cos(h_pos);
+      (*q)[1] = q0[1] + along * std::sin(h_pos);
+    }
+    (*qd)[0] = path * std::cos(h_vel) / dt;
+    (*qd)[1] = path * std::sin(h_vel) / dt;
   }
 }
 

@@ -3,8 +3,12 @@
 // trajectory's continuous form of problem.md §5); for a smoothed trajectory (with qd) the arm
 // joints use the cubic Hermite interpolant of (q, qd), which reproduces the smoother's
 // piecewise-cubic spline exactly because every waypoint time (knot) is a sample time. Base
-// coordinates stay linear between samples: qd is the outgoing value at a velocity jump
-// (problem.md §7), which a Hermite interpolant would misread at the end of each interval.
+// coordinates are linear between samples (`turn_in_place`: the smoothed base is piecewise
+// linear with its knots at sample times), or, for a smoothed trajectory with `arc`, on the
+// circular arc through the two samples with the heading linear in time (problem.md §4 item 9:
+// two consecutive samples lie on one waypoint interval's arc, and so does every point between
+// them). Not a Hermite of (q, qd): qd is the outgoing value at a velocity jump (problem.md §7),
+// which a Hermite interpolant would misread at the end of each interval.
 #pragma once
 
 #include <string>
@@ -25,8 +29,9 @@ class Interpolant {
  public:
   /// hermite_arm: the arm joints between samples from the cubic Hermite of (q, qd) (smoothed
   /// trajectories; needs qd), else linear (DDP trajectories, also when written with qd: a
-  /// linear interpolation's qd jumps at the waypoints).
-  Interpolant(const Trajectory& traj, bool hermite_arm);
+  /// linear interpolation's qd jumps at the waypoints). arc_base: the base on arcs between
+  /// samples (smoothed trajectories with `arc`), else linear.
+  Interpolant(const Trajectory& traj, bool hermite_arm, bool arc_base = false);
 
   /// q(t) and q̇(t) of the interpolant (t clamped to the sampled range).
   void Evaluate(double t, Q* q, Q* qd) const;
@@ -35,6 +40,7 @@ class Interpolant {
  private:
   const Trajectory& traj_;
   bool hermite_ = false;
+  bool arc_ = false;
 };
 
 /// One dense sample: its time and the waypoint interval it lies in (i: in (t_{i-1}, t_i],

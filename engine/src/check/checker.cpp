@@ -100,7 +100,12 @@ const std::string& JointName(const Problem& problem, int j) {
 }
 
 Sampled::Sampled(const Problem& p, const Trajectory& t, const CheckOptions& o, TrajectoryKind k)
-    : problem(p), traj(t), options(o), kind(k), interpolant(t, k == TrajectoryKind::kSmoothed) {
+    : problem(p),
+      traj(t),
+      options(o),
+      kind(k),
+      interpolant(t, k == TrajectoryKind::kSmoothed,
+                  k == TrajectoryKind::kSmoothed && p.planner.base_motion == BaseMotion::kArc) {
   dense = DenseTimes(p, t, o.samples_per_interval);
   dense_q.resize(dense.size());
   dense_qd.resize(dense.size());

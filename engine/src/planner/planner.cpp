@@ -135,9 +135,11 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
     } else {
       result.smoothed = std::move(so.smoothed);
       const auto t_check = Clock::now();
-      CheckOptions co;
-      co.kind = TrajectoryKind::kSmoothed;
-      const CheckVerdict v = CheckTrajectory(problem, result.smoothed.trajectory, co);
+      // What `optiwb check` will say of this result if it is written as optimal: both
+      // trajectories and every cost recomputed from them (CheckPlanResult).
+      result.status = PlanStatus::kOptimal;
+      result.has_smoothed = true;
+      const CheckVerdict v = CheckPlanResult(problem, result).verdict;
       result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
       if (v.verdict == "pass") {
         smoothed_ok = true;
