@@ -108,23 +108,23 @@ void Interpolant::Evaluate(double t, Q* q, Q* qd) const {
     }
   }
   if (arc_) {
-    // The arc from sample k to k+1: heading h0 + 2δs, constant speed, so
-    // p(s) = p0 + L·(sin(δs)/δ)·u(h0 + δs) and ṗ = L·u(h0 + 2δs)/Δt, with u(a) = (cos a, sin a)
-    // and the signed path length L from the chord d: d = L·(sin δ/δ)·u(h0 + δ).
+    // The circle through samples k and k+1 with the heading h0 + 2δs (δ: half the wrapped
+    // heading change), at constant speed: the chord d turned by δ(s - 1) and scaled by
+    // sin(δs)/sin δ gives p(s) - p0, and ṗ = (δ/sin δ)·R(δ(2s - 1))·d/Δt (straight: δ → 0).
     const double delta = 0.5 * kern::WrapAngle(q1[2] - q0[2]);
-    const double mid = q0[2] + delta;
-    const double chord = std::cos(mid) * (q1[0] - q0[0]) + std::sin(mid) * (q1[1] - q0[1]);
     const bool straight = std::abs(delta) < 1e-9;
-    const double path = straight ? chord : chord * delta / std::sin(delta);
-    const double along = straight ? s * path : path * std::sin(delta * s) / delta;
-    const double h_pos = q0[2] + delta * s;
-    const double h_vel = q0[2] + 2.0 * delta * s;
+    const double dx = q1[0] - q0[0];
+    const double dy = q1[1] - q0[1];
+    const double g = straight ? s : std::sin(delta * s) / std::sin(delta);
+    const double rate = straight ? 1.0 : delta / std::sin(delta);
+    const double a = delta * (s - 1.0);
+    const double b = delta * (2.0 * s - 1.0);
     if (s < 1.0) {  // at s = 1 the sample itself
-      (*q)[0] = q0[0] + along * std::cos(h_pos);
-      (*q)[1] = q0[1] + along * std::sin(h_pos);
+      (*q)[0] = q0[0] + g * (std::cos(a) * dx - std::sin(a) * dy);
+      (*q)[1] = q0[1] + g * (std::sin(a) * dx + std::cos(a) * dy);
     }
-    (*qd)[0] = path * std::cos(h_vel) / dt;
-    (*qd)[1] = path * std::sin(h_vel) / dt;
+    (*qd)[0] = rate * (std::cos(b) * dx - std::sin(b) * dy) / dt;
+    (*qd)[1] = rate * (std::sin(b) * dx + std::cos(b) * dy) / dt;
   }
 }
 

@@ -145,7 +145,9 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
         smoothed_ok = true;
         result.check = v;
       } else {
-        why_not = "the smoothed trajectory failed the checker (" + ViolationPhrase(v) + ")";
+        // (The DDP trajectory's own violations, if any, come first and carry "ddp: ".)
+        why_not =
+            "the plan with the smoothed trajectory failed the checker (" + ViolationPhrase(v) + ")";
       }
     }
   }

@@ -188,9 +188,10 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   IpoptMultipliers warm;
   bool restart_cold = false;
   std::string history;  // what earlier rounds ended with, for the message
-  // The last shadow step, from the planes to the fixed end: true when it was taken.
+  // The last shadow step, from the planes to the fixed end: true when it was taken (not when
+  // no round is left for it).
   const auto fix_end = [&](int round, const std::string& why) {
-    if (geometry.fix_last || !geometry.rover_planes_at) return false;
+    if (geometry.fix_last || !geometry.rover_planes_at || round + 1 >= kMaxRounds) return false;
     history += "round " + std::to_string(round) + " with the rover's shadow planes " + why +
                ", re-solved with the seed's last configuration fixed; ";
     geometry.rover_planes_at.reset();
@@ -237,17 +238,21 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
       const std::string phrase = ShadowPhrase(report);
       const std::string shades = "shades the target (" + (phrase.empty() ? "" : phrase + ", ") +
                                  "cost " + std::to_string(nlp->CostParts(x.data()).total) + ")";
-      if (rover_planes && !geometry.rover_planes_at) {
+      if (round + 1 >= kMaxRounds) {
+        history += "round " + std::to_string(round) + " " + shades + ", no solve round left; ";
+      } else if (rover_planes && !geometry.rover_planes_at) {
         history += "round " + std::to_string(round) + " " + shades +
                    ", re-solved with shadow planes for the rover at the seed's last pose; ";
         geometry.rover_planes_at = seed_end;
-      } else if (!fix_end(round, shades)) {
+        changed = cold = true;
+      } else if (fix_end(round, shades)) {
+        changed = cold = true;
+      } else {
         history += "round " + std::to_string(round) + " " + shades +
                    ", re-solved with the seed's last configuration fixed; ";
         geometry.fix_last = true;
+        changed = cold = true;
       }
-      changed = true;
-      cold = true;
     }
     // (Only with TCP rows to tighten: samples_per_interval ≥ 2.)
     if (!report.tcp_excess.empty() && nlp->SamplesPerInterval() >= 2 &&
