@@ -35,13 +35,23 @@ void CompareCost(const std::string& prefix, const Cost& recomputed, const Cost& 
 
 PlanCheckReport CheckPlanResult(const Problem& problem, const PlanResult& result,
                                 const CheckOptions& options, const CostTolerances& tolerances) {
+  CheckReport ddp_report;
+  if (result.has_ddp) {
+    CheckOptions o = options;
+    o.kind = TrajectoryKind::kDdp;
+    ddp_report = AnalyzeTrajectory(problem, result.ddp.trajectory, o);
+  }
+  return CheckPlanResult(problem, result, ddp_report, options, tolerances);
+}
+
+PlanCheckReport CheckPlanResult(const Problem& problem, const PlanResult& result,
+                                const CheckReport& ddp_report, const CheckOptions& options,
+                                const CostTolerances& tolerances) {
   PlanCheckReport out;
   out.has_ddp = result.has_ddp;
   out.has_smoothed = result.has_smoothed;
   if (result.has_ddp) {
-    CheckOptions o = options;
-    o.kind = TrajectoryKind::kDdp;
-    out.ddp = AnalyzeTrajectory(problem, result.ddp.trajectory, o);
+    out.ddp = ddp_report;
     if (out.ddp.input_error.empty()) {
       CompareCost("ddp.cost", out.ddp.discrete_cost, result.ddp.cost, tolerances.ddp_discrete,
                   &out);

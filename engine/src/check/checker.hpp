@@ -118,6 +118,11 @@ struct CostTolerances {
 PlanCheckReport CheckPlanResult(const Problem& problem, const PlanResult& result,
                                 const CheckOptions& options = {},
                                 const CostTolerances& tolerances = {});
+/// The same, with the DDP trajectory's report already computed (AnalyzeTrajectory of
+/// result.ddp.trajectory, kind kDdp, with `options`): the planner analyses it once.
+PlanCheckReport CheckPlanResult(const Problem& problem, const PlanResult& result,
+                                const CheckReport& ddp_report, const CheckOptions& options = {},
+                                const CostTolerances& tolerances = {});
 
 /// The report as an aligned text table (one line per row, violations listed after it).
 std::string FormatCheckReport(const CheckReport& report, std::string_view title);

@@ -93,12 +93,12 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
   // The checker's verdict on the DDP trajectory, taken before the smoothing: a smoothing that is
   // cancelled or cut by the time limit then returns at once with it (the 100 ms reaction of
   // problem.md §7 would not leave room for a check of the whole trajectory after the cut).
-  CheckVerdict ddp_check;
+  CheckReport ddp_report;  // also the DDP part of the smoothed plan's check below
   {
     const auto t_check = Clock::now();
     CheckOptions co;
     co.kind = TrajectoryKind::kDdp;
-    ddp_check = CheckTrajectory(problem, result.ddp.trajectory, co);
+    ddp_report = AnalyzeTrajectory(problem, result.ddp.trajectory, co);
     result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
   }
 
@@ -139,7 +139,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
       // trajectories and every cost recomputed from them (CheckPlanResult).
       result.status = PlanStatus::kOptimal;
       result.has_smoothed = true;
-      const CheckVerdict v = CheckPlanResult(problem, result).verdict;
+      const CheckVerdict v = CheckPlanResult(problem, result, ddp_report).verdict;
       result.stats.time_s.check += std::chrono::duration<double>(Clock::now() - t_check).count();
       if (v.verdict == "pass") {
         smoothed_ok = true;
@@ -165,7 +165,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
     if (result.status != PlanStatus::kCancelled) result.status = PlanStatus::kDdpOnly;
     result.message = smoothing ? why_not + ": DDP trajectory, linearly interpolated"
                                : "smoothing disabled: DDP trajectory, linearly interpolated";
-    result.check = std::move(ddp_check);
+    result.check = std::move(ddp_report.verdict);
   }
   if (controls.progress) controls.progress(1.0);
   result.stats.time_s.total = std::chrono::duration<double>(Clock::now() - t_start).count();

@@ -188,11 +188,12 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   IpoptMultipliers warm;
   bool restart_cold = false;
   std::string history;  // what earlier rounds ended with, for the message
-  // The last shadow step, from the planes to the fixed end: true when it was taken (not when
-  // no round is left for it).
+  // The last shadow step, the fixed end (after the planes, or without them): true when it was
+  // taken (not when no round is left for it).
   const auto fix_end = [&](int round, const std::string& why) {
-    if (geometry.fix_last || !geometry.rover_planes_at || round + 1 >= kMaxRounds) return false;
-    history += "round " + std::to_string(round) + " with the rover's shadow planes " + why +
+    if (geometry.fix_last || round + 1 >= kMaxRounds) return false;
+    history += "round " + std::to_string(round) +
+               (geometry.rover_planes_at ? " with the rover's shadow planes " : " ") + why +
                ", re-solved with the seed's last configuration fixed; ";
     geometry.rover_planes_at.reset();
     geometry.fix_last = true;
@@ -221,7 +222,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
     ++out.stats.rounds;
     if (!run.returned_point || !run.converged) {
-      if (!run.cancelled && !run.time_limit &&
+      if (!run.cancelled && !run.time_limit && geometry.rover_planes_at &&
           fix_end(round,
                   "ended " + run.status + (run.message.empty() ? "" : " (" + run.message + ")"))) {
         continue;
@@ -245,13 +246,8 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
                    ", re-solved with shadow planes for the rover at the seed's last pose; ";
         geometry.rover_planes_at = seed_end;
         changed = cold = true;
-      } else if (fix_end(round, shades)) {
-        changed = cold = true;
       } else {
-        history += "round " + std::to_string(round) + " " + shades +
-                   ", re-solved with the seed's last configuration fixed; ";
-        geometry.fix_last = true;
-        changed = cold = true;
+        changed = cold = fix_end(round, shades);
       }
     }
     // (Only with TCP rows to tighten: samples_per_interval ≥ 2.)
@@ -268,7 +264,8 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     }
     if (!report.violations.empty() && !changed) {
       const Violation& v = report.violations.front();
-      changed = cold = fix_end(round, "fails validation (" + v.constraint + ", " + v.detail + ")");
+      changed = cold = geometry.rover_planes_at &&
+                       fix_end(round, "fails validation (" + v.constraint + ", " + v.detail + ")");
     }
     if (report.violations.empty() || !changed) break;
     restart_cold = cold;
