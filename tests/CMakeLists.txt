@@ -77,6 +77,9 @@ target_link_libraries(smoothing_scenario_test PRIVATE nlohmann_json::nlohmann_js
 target_compile_definitions(smoothing_scenario_test PRIVATE
   OWB_TEST_TIME_SCALE=${OWB_TEST_TIME_SCALE})
 
+owb_add_test(sweep_cases_test LABELS scenario SOURCES smoothing/sweep_cases_test.cpp)
+target_compile_definitions(sweep_cases_test PRIVATE OWB_TEST_TIME_SCALE=${OWB_TEST_TIME_SCALE})
+
 owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)
 target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:optiwb>")
 add_dependencies(check_cli_test optiwb)

@@ -2,10 +2,13 @@
 // translates along its heading (problem.md §6 tests), and seeds made with SolveTaskIk.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "check/checker.hpp"
 #include "problem/problem.hpp"
 #include "problem/result.hpp"
 #include "robot/robot_kinematics.hpp"
@@ -114,6 +117,14 @@ inline std::vector<BasePose2> LineBases(int n, double dt = 1.0, double speed = 0
   b.reserve(static_cast<std::size_t>(std::max(n, 0)));
   for (int i = 0; i < n; ++i) b.push_back({speed * dt * i, 0.0, 0.0});
   return b;
+}
+
+/// The independent checker judges `t` as a smoothed trajectory of `p`: it must pass.
+inline void ExpectCheckerPasses(const Problem& p, const Trajectory& t) {
+  CheckOptions co;
+  co.kind = TrajectoryKind::kSmoothed;
+  const CheckReport report = AnalyzeTrajectory(p, t, co);
+  EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
 }
 
 }  // namespace owb::test

@@ -70,12 +70,7 @@ SmoothingOutcome SmoothVariant(const std::function<void(Problem*)>& change, DdpO
   SmoothingOutcome out = SmoothTrajectory(p, ddp->result, sc);
   EXPECT_EQ(back, 0) << "progress went back";
   EXPECT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
-  if (out.success) {
-    CheckOptions co;
-    co.kind = TrajectoryKind::kSmoothed;
-    const CheckReport report = AnalyzeTrajectory(p, out.smoothed.trajectory, co);
-    EXPECT_EQ(report.verdict.verdict, "pass") << FormatCheckReport(report, "smoothed");
-  }
+  if (out.success) test::ExpectCheckerPasses(p, out.smoothed.trajectory);
   return out;
 }
 

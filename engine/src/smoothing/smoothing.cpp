@@ -26,7 +26,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kMaxRounds = 6;                  // solve rounds: geometry rows, the shadow steps
+constexpr int kMaxRounds = 6;  // solve rounds: geometry rows, the shadow steps
+// The Newton start's time budget: kNewtonBudgetFactor × the stage's time before it, at least
+// kNewtonBudgetMin seconds (and never past the caller's time limit).
+constexpr double kNewtonBudgetFactor = 2.0;
+constexpr double kNewtonBudgetMin = 1.0;       // s
 constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
 constexpr double kForbiddenActivation = 0.5;   // m
 constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP tolerance slacks
@@ -317,6 +321,31 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   out.success = true;
 }
 
+// Another start from the seed with `opt`: its outcome replaces *out when it succeeds (returns
+// true); otherwise *out keeps its trajectory and message, with `fails` and the other start's
+// message appended, and the statistics of both.
+bool AnotherStart(const Problem& problem, const DdpResult& seed, const SmoothingControls& controls,
+                  const IpoptRunOptions& opt, const SmoothingGeometry& geometry,
+                  const std::vector<double>& seed_x, const std::string& fails,
+                  SmoothingOutcome* out) {
+  SmoothingOutcome other;
+  other.seed_cost = out->seed_cost;
+  other.stats = out->stats;  // SolveRounds adds this start's rounds to these
+  SolveRounds(problem, seed, controls, opt, geometry, seed_x, &other);
+  if (other.success) {
+    *out = std::move(other);
+    return true;
+  }
+  out->stats = other.stats;
+  out->cancelled = other.cancelled;
+  out->time_limit = other.time_limit;
+  out->smoothed.solver.iterations = other.stats.iterations;
+  out->smoothed.solver.message +=
+      fails + (other.smoothed.solver.message.empty() ? other.smoothed.solver.status
+                                                     : other.smoothed.solver.message);
+  return false;
+}
+
 }  // namespace
 
 SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
@@ -389,23 +418,35 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // differs (docs/smoothing.md, "Second start"). The cheaper validated result is kept.
   SolveRounds(problem, seed, controls, opt, geometry, seed_x, &out);
   if (out.lost_to_seed && !out.cancelled && !out.time_limit) {
-    SmoothingOutcome second;
-    second.seed_cost = out.seed_cost;
-    second.stats = out.stats;  // SolveRounds adds the second start's rounds to these
     IpoptRunOptions opt2 = opt;
     opt2.monotone_mu = true;
-    SolveRounds(problem, seed, controls, opt2, geometry, seed_x, &second);
-    if (second.success) {
-      out = std::move(second);
-    } else {
-      out.stats = second.stats;
-      out.cancelled = second.cancelled;
-      out.time_limit = second.time_limit;
-      out.smoothed.solver.iterations = second.stats.iterations;
-      out.smoothed.solver.message +=
-          "; a second start (monotone barrier) did not do better: " +
-          (second.smoothed.solver.message.empty() ? second.smoothed.solver.status
-                                                  : second.smoothed.solver.message);
+    AnotherStart(problem, seed, controls, opt2, geometry, seed_x,
+                 "; a second start (monotone barrier) did not do better: ", &out);
+  }
+  // A Newton start when the limited-memory solve did not converge: L-BFGS's tail can sit at a
+  // feasible point that no longer lowers the cost while the dual infeasibility oscillates above
+  // the tolerance (small tasks, whose cost is tiny against the waypoint equalities), or end at
+  // a point of local infeasibility; the finite-difference Hessian's Newton steps converge from
+  // the seed in most such cases (docs/smoothing.md, "Newton start"). Its budget: twice the
+  // stage's time so far, at least kNewtonBudgetMin, within the caller's time limit.
+  const std::string first_status = out.smoothed.solver.status;
+  if (!out.success && !out.cancelled && !out.time_limit &&
+      opt.hessian == SmoothingHessian::kLimitedMemory &&
+      (first_status == "Maximum_Iterations_Exceeded" ||
+       first_status == "Infeasible_Problem_Detected")) {
+    IpoptRunOptions opt_n = opt;
+    opt_n.hessian = SmoothingHessian::kFiniteDifference;
+    const double spent = std::chrono::duration<double>(Clock::now() - start).count();
+    opt_n.budget =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                           std::max(kNewtonBudgetMin, kNewtonBudgetFactor * spent)));
+    const std::string before = "the limited-memory start ended " + first_status + " after " +
+                               std::to_string(out.smoothed.solver.iterations) + " iterations";
+    if (AnotherStart(
+            problem, seed, controls, opt_n, geometry, seed_x,
+            "; a Newton start (finite-difference Hessian) did not succeed either: ", &out)) {
+      out.smoothed.solver.message =
+          before + "; solved by the Newton start (finite-difference Hessian)";
     }
   }
   return finish();

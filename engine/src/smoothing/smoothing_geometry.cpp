@@ -171,7 +171,7 @@ void SmoothingNlp::BuildGeometryBlocks() {
   }
   if (geometry_.forbidden != nullptr) {
     AddGeometryRows(RowKind::kForbidden, geometry_.forbidden_rows,
-                    kForbiddenClearance + kGeometrySafety);
+                    ForbiddenClearance(problem_.planner.footprint) + kGeometrySafety);
   }
   shadow_bodies_.clear();
   if (geometry_.collision != nullptr && geometry_.shadow && !geometry_.fix_last) {

@@ -132,6 +132,10 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     run_->iterations = iter;
     if (RequestedStop(options_, &run_->cancelled, &run_->time_limit)) return false;
     if (RestorationStalled(mode, iter, inf_pr)) return false;
+    if (Clock::now() >= options_.budget) {
+      run_->budget_exceeded = true;
+      return false;
+    }
     if (options_.progress) {
       const double f = std::min(1.0, static_cast<double>(iter) / std::max(1, options_.max_iter));
       if (!options_.progress(f)) {
@@ -325,6 +329,9 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
                     run.restoration_violation, 100.0 * kRestorationProgress,
                     options.restoration_stall_iterations);
       run.message = buf;
+    } else if (run.budget_exceeded) {
+      run.status = "Budget_Exceeded";
+      run.message = "stopped at the stage's time budget for this solve";
     } else if (!run.converged) {
       run.message = std::string("Ipopt did not converge: ") + run.status;
     }

@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "forbidden/forbidden_map.hpp"
 #include "problem/problem.hpp"
 #include "problem/result.hpp"
 #include "robot/robot_kinematics.hpp"
@@ -50,7 +51,6 @@ namespace owb {
 class CollisionModel;
 class CollisionData;
 class Executor;
-class ForbiddenMap;
 
 enum class RowKind : std::uint8_t {
   kWaypointPose,
@@ -155,6 +155,14 @@ bool RoverShadowPlanesExist(const Problem& problem, const CollisionModel& collis
 
 /// Minimum clearance of a footprint point from the forbidden set, m (the boundary is forbidden).
 inline constexpr double kForbiddenClearance = 1e-6;
+/// The clearance of the rectangle footprint's perimeter points, m: the rectangle's path test
+/// (ForbiddenMap::PathForbidden, which the validation and the DDP use) grows the envelope by
+/// kSweepInflation between its sampled poses, so a perimeter within that of an area fails it.
+inline constexpr double kRectangleForbiddenClearance = 2.0 * kSweepInflation;
+/// The clearance of the forbidden rows for this footprint option.
+inline double ForbiddenClearance(Footprint footprint) {
+  return footprint == Footprint::kRectangle ? kRectangleForbiddenClearance : kForbiddenClearance;
+}
 
 /// Minimum distance of every robot body from the shadow ray at the last waypoint, m (the
 /// constraint only forbids touching; 1 mm keeps the solution clear of the ray's surface).

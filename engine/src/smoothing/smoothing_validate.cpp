@@ -186,7 +186,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
           const Eigen::Vector2d& b = footprint[f];
           const double d = geometry.forbidden->SignedDistance(
               q[0] + c * b.x() - sn * b.y(), q[1] + sn * b.x() + c * b.y(), nullptr);
-          if (d < kForbiddenClearance + kNearContact) {
+          if (d < ForbiddenClearance(ps.footprint) + kNearContact) {
             if (!have_f.count({i, static_cast<int>(f)})) add_f.insert({i, static_cast<int>(f)});
           }
         }
