@@ -13,6 +13,7 @@
 #include "check/checker.hpp"
 #include "io/result_writer.hpp"
 #include "io/scenario_reader.hpp"
+#include "planner/linear_sampling.hpp"
 #include "planner/planner.hpp"
 
 namespace owb {
@@ -82,6 +83,50 @@ TEST(CheckCli, ArcPlanPassesAsWritten) {
   for (const CostComparison& c : report.costs) {
     EXPECT_NEAR(c.recomputed, c.written, 1e-12 * std::max(1.0, std::abs(c.written))) << c.name;
   }
+}
+
+// Random sweep seed 136 (tools/sweep/random_sweep.py): the DDP meets every constraint at the
+// waypoints, but its linear interpolation takes wheel_fl 7 mm into obstacle o1 between waypoints
+// 0 and 1 (problem.md §4 checks collisions at the waypoints). The smoothed trajectory passes
+// everywhere. The plan's check used to fail on the DDP trajectory ("ddp: environment_collision"),
+// so the plan was ddp_only and delivered the colliding interpolation. An optimal plan's DDP
+// trajectory is now judged at its waypoints, with the samples between them in information
+// rows; a ddp_only plan, whose delivered trajectory is that interpolation, is still judged on
+// every sample.
+TEST(CheckCli, OptimalPlanJudgesItsDdpTrajectoryAtTheWaypoints) {
+  const std::string scenario =
+      std::string(OWB_SOURCE_DIR) + "/tests/data/check/ddp_collides_between_waypoints.json";
+  Problem problem;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioFile(scenario, &problem, &error)) << error;
+  PlanControls controls;
+  controls.threads = 1;
+  const PlanResult plan = Plan(problem, controls);
+  ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.message;
+  EXPECT_EQ(RunCheck(scenario, Write(plan, "check_cli_between.json")), 0);
+
+  // The premise: the DDP's interpolation collides between the waypoints.
+  CheckOptions every;
+  every.kind = TrajectoryKind::kDdp;
+  const CheckReport strict = AnalyzeTrajectory(problem, plan.ddp.trajectory, every);
+  EXPECT_EQ(strict.verdict.verdict, "fail");
+  const CheckReport relaxed = AnalyzeDdpOfPlan(problem, plan);
+  EXPECT_EQ(relaxed.verdict.verdict, "pass");
+  const auto row = std::find_if(relaxed.rows.begin(), relaxed.rows.end(), [](const CheckRow& r) {
+    return r.constraint == "environment_collision_between";
+  });
+  ASSERT_NE(row, relaxed.rows.end());
+  EXPECT_EQ(row->status, RowStatus::kInfo);
+  EXPECT_GT(row->violations, 0);
+  EXPECT_LT(row->worst, 0.0);  // penetration
+
+  // The same DDP trajectory delivered as a ddp_only plan fails.
+  PlanResult fallback = plan;
+  fallback.status = PlanStatus::kDdpOnly;
+  fallback.smoothed.trajectory = SampleLinear(plan.ddp.trajectory, problem.planner.output_rate_hz);
+  fallback.smoothed.cost_continuous = plan.ddp.cost_continuous;
+  EXPECT_EQ(CheckPlanResult(problem, fallback).verdict.verdict, "fail");
+  EXPECT_EQ(RunCheck(scenario, Write(fallback, "check_cli_between_fallback.json")), 1);
 }
 
 }  // namespace

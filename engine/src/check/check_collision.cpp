@@ -4,6 +4,7 @@
 // base point along its path and the rectangle footprint (item 2 and the paths of item 9); the
 // shadow at the final time (item 5). Geometry from check_geometry / check_planar only.
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -103,22 +104,40 @@ void CheckCollision(const Sampled& s, CheckReport* report) {
                ModeOf(sw.environment_collision));
   TableRow ground(report, s.options, "ground_collision", "m", false,
                   ModeOf(sw.environment_collision));
+  // A DDP trajectory judged at its waypoints only (CheckOptions::collision_between_binding):
+  // the samples between them go to information rows.
+  const bool split =
+      s.kind == TrajectoryKind::kDdp && !s.options.collision_between_binding.value_or(true);
+  std::optional<TableRow> self_between;
+  std::optional<TableRow> env_between;
+  std::optional<TableRow> ground_between;
+  if (split) {
+    self_between.emplace(report, s.options, "self_collision_between", "m", false, RowStatus::kInfo);
+    env_between.emplace(report, s.options, "environment_collision_between", "m", false,
+                        RowStatus::kInfo);
+    ground_between.emplace(report, s.options, "ground_collision_between", "m", false,
+                           RowStatus::kInfo);
+  }
   for (std::size_t k = 0; k < s.dense.size(); ++k) {
     const double t = s.dense[k].t;
+    const bool between = split && s.dense[k].waypoint < 0;
+    TableRow& self_row = between ? *self_between : self;
+    TableRow& env_row = between ? *env_between : env;
+    TableRow& ground_row = between ? *ground_between : ground;
     const std::vector<Convex> bodies = RobotShapes(robot, s.dense_q[k]);
     for (std::size_t i = 0; i < robot.self_pairs.size(); ++i) {
       const auto [a, b] = robot.self_pairs[i];
-      self.Add(
+      self_row.Add(
           SignedDistance(bodies[static_cast<std::size_t>(a)], bodies[static_cast<std::size_t>(b)]),
           margin, t, pair_names[i]);
     }
     for (std::size_t bi = 0; bi < bodies.size(); ++bi) {
       for (std::size_t oi = 0; oi < obstacles.size(); ++oi) {
-        env.Add(SignedDistance(bodies[bi], obstacles[oi]), margin, t,
-                env_names[bi * obstacles.size() + oi]);
+        env_row.Add(SignedDistance(bodies[bi], obstacles[oi]), margin, t,
+                    env_names[bi * obstacles.size() + oi]);
       }
       if (robot.bodies[bi].vs_ground) {
-        ground.Add(GroundDistance(bodies[bi]), margin, t, robot.bodies[bi].name + " / ground");
+        ground_row.Add(GroundDistance(bodies[bi]), margin, t, robot.bodies[bi].name + " / ground");
       }
     }
   }

@@ -172,7 +172,7 @@ std::string FormatCheckReport(const CheckReport& report, std::string_view title)
                 static_cast<long long>(report.dense_samples), report.verdict.verdict.c_str());
   out += buf;
   if (!report.input_error.empty()) return out + "  bad trajectory: " + report.input_error + "\n";
-  std::snprintf(buf, sizeof buf, "  %-26s %-5s %16s %2s %-14s %-7s %9s %-11s %s\n", "constraint",
+  std::snprintf(buf, sizeof buf, "  %-29s %-5s %16s %2s %-14s %-7s %9s %-11s %s\n", "constraint",
                 "state", "worst", "", "limit", "unit", "t [s]", "violations", "where");
   out += buf;
   for (const CheckRow& r : report.rows) {
@@ -181,7 +181,7 @@ std::string FormatCheckReport(const CheckReport& report, std::string_view title)
                   static_cast<long long>(r.evaluations));
     char limit[32] = "-";
     if (!std::isnan(r.limit)) std::snprintf(limit, sizeof limit, "%.9g", r.limit);
-    std::snprintf(buf, sizeof buf, "  %-26s %-5s %16.9g %2s %-14s %-7s %9.4f %-11s %s\n",
+    std::snprintf(buf, sizeof buf, "  %-29s %-5s %16.9g %2s %-14s %-7s %9.4f %-11s %s\n",
                   r.constraint.c_str(), RowStatusName(r.status), r.worst,
                   r.upper ? "<=" : ">=", limit, r.unit.c_str(), r.t, count, r.where.c_str());
     out += buf;

@@ -34,6 +34,12 @@ struct CheckOptions {
   /// Whether the TCP distance from the task between waypoints (≤ tcp_tolerance) is binding;
   /// default: binding for kSmoothed, information for kDdp.
   std::optional<bool> tcp_between_binding;
+  /// For kDdp: false splits the collision rows (self, environment, ground) into the waypoints'
+  /// (binding) and rows `<row>_between` for the dense samples between them (information): the
+  /// DDP's collision constraints hold at the waypoints (problem.md §4), and CheckPlanResult
+  /// judges an optimal plan's DDP trajectory so, the smoothed trajectory being the one to run.
+  /// Default (unset or true): every dense sample binding in the one row.
+  std::optional<bool> collision_between_binding;
   double waypoint_position_tolerance = 1e-6;     ///< m, TCP at the waypoints
   double waypoint_orientation_tolerance = 1e-6;  ///< rad, TCP at the waypoints (and q3)
   int max_violations_per_constraint = 20;        ///< listed per constraint; the table counts all
@@ -115,14 +121,24 @@ struct CostTolerances {
   double smoothed = 1e-6;        ///< the smoother integrates its spline, we the samples' Hermite
 };
 
+/// The whole result: result.ddp.trajectory by AnalyzeDdpOfPlan, result.smoothed.trajectory as
+/// smoothed when the status is optimal and as a DDP trajectory otherwise, and every written
+/// cost against the recomputed one.
 PlanCheckReport CheckPlanResult(const Problem& problem, const PlanResult& result,
                                 const CheckOptions& options = {},
                                 const CostTolerances& tolerances = {});
 /// The same, with the DDP trajectory's report already computed (AnalyzeTrajectory of
-/// result.ddp.trajectory, kind kDdp, with `options`): the planner analyses it once.
+/// result.ddp.trajectory, kind kDdp, with `options`): the planner analyses it once. For an
+/// optimal plan a failed report is taken again by AnalyzeDdpOfPlan.
 PlanCheckReport CheckPlanResult(const Problem& problem, const PlanResult& result,
                                 const CheckReport& ddp_report, const CheckOptions& options = {},
                                 const CostTolerances& tolerances = {});
+
+/// The DDP trajectory of a result (kind kDdp): for an optimal plan with its collisions judged
+/// at the waypoints only (CheckOptions::collision_between_binding = false; the smoothed
+/// trajectory is the one to run, and it is judged on every sample), else every sample binding.
+CheckReport AnalyzeDdpOfPlan(const Problem& problem, const PlanResult& result,
+                             const CheckOptions& options = {});
 
 /// The report as an aligned text table (one line per row, violations listed after it).
 std::string FormatCheckReport(const CheckReport& report, std::string_view title);
