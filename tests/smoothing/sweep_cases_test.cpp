@@ -13,8 +13,10 @@
 #include "check/checker.hpp"
 #include "ddp/ddp_solver.hpp"
 #include "ddp/node_checks.hpp"
+#include "forbidden/forbidden_map.hpp"
 #include "io/scenario_reader.hpp"
 #include "smoothing/smoothing.hpp"
+#include "smoothing/smoothing_hessian.hpp"
 #include "smoothing/smoothing_ipopt.hpp"
 #include "smoothing/smoothing_nlp.hpp"
 #include "smoothing_fixture.hpp"
@@ -89,6 +91,88 @@ TEST(NewtonStart, BudgetStopsASolveWithoutCallingItTheTimeLimit) {
   const IpoptRun free_run = RunIpopt(nlp, nlp.StartPoint(), opt);
   EXPECT_TRUE(free_run.converged) << free_run.status << ": " << free_run.message;
   EXPECT_FALSE(free_run.budget_exceeded);
+}
+
+// The finite-difference Hessian asks for a stop before each gradient difference, so a cancel or
+// a time limit during the Newton start is seen within one gradient evaluation.
+TEST(NewtonStart, FdHessianStopsBetweenGradientDifferences) {
+  const Problem p = test::LineProblem(6);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, test::LineBases(6), &seed));
+  const SmoothingNlp nlp(p, seed);
+  FdHessian h(nlp);
+  const std::vector<double>& x = nlp.StartPoint();
+  const std::vector<double> lambda(static_cast<std::size_t>(nlp.ConstraintCount()), 0.1);
+  std::vector<double> values(static_cast<std::size_t>(h.Nonzeros()), -7.0);
+  int asked = 0;
+  EXPECT_TRUE(h.Values(x.data(), 1.0, lambda.data(), values.data(), [&] {
+    ++asked;
+    return false;
+  }));
+  EXPECT_GT(asked, 3);
+  const int full = asked;
+  asked = 0;
+  std::vector<double> stopped(values.size(), -7.0);
+  EXPECT_FALSE(
+      h.Values(x.data(), 1.0, lambda.data(), stopped.data(), [&] { return ++asked == 3; }));
+  EXPECT_EQ(asked, 3);
+  EXPECT_LT(asked, full);
+  // Without a stop the values are those of the run that was asked and never stopped.
+  std::vector<double> plain(values.size(), 0.0);
+  EXPECT_TRUE(h.Values(x.data(), 1.0, lambda.data(), plain.data()));
+  EXPECT_EQ(plain, values);
+}
+
+// A fixed base pose is a constant sample of the forbidden rows' soft minimum and is left out:
+// the rectangle's perimeter 7 mm from a polygon at a fixed start pose (the DDP accepts it; the
+// rows ask for 1 cm) would otherwise make the row an infeasible constant. The base drives away
+// from the polygon, so the interval's other samples are clear by more than 1 cm.
+TEST(RectangleFootprint, ForbiddenRowsLeaveAFixedPoseOut) {
+  Problem p = test::LineProblem(4);
+  p.planner.footprint = Footprint::kRectangle;
+  const std::vector<BasePose2> bases = test::LineBases(4, 1.0, 0.15);
+  DdpResult seed;
+  ASSERT_TRUE(test::IkSeed(p, bases, &seed));
+  const Envelope& e = p.robot.envelope;
+  const double rear = bases[0].x + e.x_min - 0.007;  // 7 mm behind the rear edge at waypoint 0
+  ForbiddenAreas areas;
+  areas.polygons.push_back({{rear - 0.3, -0.1}, {rear, -0.1}, {rear, 0.1}, {rear - 0.3, 0.1}});
+  const ForbiddenMap map(areas);
+  // The footprint point on the rear edge nearest y = 0.
+  const std::vector<Eigen::Vector2d> points = FootprintPoints(p);
+  int index = -1;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (points[i].x() == e.x_min &&
+        (index < 0 || std::abs(points[i].y()) < std::abs(points[index].y()))) {
+      index = i;
+    }
+  }
+  ASSERT_GE(index, 0);
+  SmoothingGeometry g;
+  g.forbidden = &map;
+  g.forbidden_rows = {{1, index}};
+  const auto row_value = [&](bool fixed_start) {
+    Problem q = p;
+    if (fixed_start) q.task.start_base = bases[0];
+    const SmoothingNlp nlp(q, seed, g);
+    std::vector<double> c(static_cast<std::size_t>(nlp.ConstraintCount()));
+    std::vector<double> xl(static_cast<std::size_t>(nlp.VariableCount()));
+    std::vector<double> xu(xl.size());
+    std::vector<double> gl(c.size());
+    std::vector<double> gu(c.size());
+    nlp.Bounds(xl.data(), xu.data(), gl.data(), gu.data());
+    nlp.Constraints(nlp.StartPoint().data(), c.data());
+    for (int r = 0; r < nlp.ConstraintCount(); ++r) {
+      if (nlp.KindOfRow(r) == RowKind::kForbidden) return std::make_pair(c[r], gl[r]);
+    }
+    ADD_FAILURE() << "no forbidden row";
+    return std::make_pair(0.0, 0.0);
+  };
+  const auto [free_value, free_lo] = row_value(false);
+  const auto [fixed_value, fixed_lo] = row_value(true);
+  EXPECT_NEAR(free_lo, kRectangleForbiddenClearance, 1e-4);
+  EXPECT_LT(free_value, free_lo);    // the 7 mm sample counts: the seed breaks the row
+  EXPECT_GT(fixed_value, fixed_lo);  // left out at the fixed pose: the row is met
 }
 
 }  // namespace

@@ -44,7 +44,15 @@ CheckReport AnalyzeDdpOfPlan(const Problem& problem, const PlanResult& result,
                              const CheckOptions& options) {
   CheckOptions o = options;
   o.kind = TrajectoryKind::kDdp;
-  if (result.status == PlanStatus::kOptimal) o.collision_between_binding = false;
+  // Only for a trajectory that holds exactly the waypoints (the DDP's form): written samples
+  // between waypoints would otherwise be judged as information.
+  const auto& wps = problem.task.waypoints;
+  const auto& t = result.ddp.trajectory.t;
+  bool at_waypoints = t.size() == wps.size();
+  for (std::size_t i = 0; at_waypoints && i < t.size(); ++i) at_waypoints = t[i] == wps[i].t;
+  if (result.status == PlanStatus::kOptimal && at_waypoints && !o.collision_between_binding) {
+    o.collision_between_binding = false;
+  }
   return AnalyzeTrajectory(problem, result.ddp.trajectory, o);
 }
 

@@ -226,7 +226,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
     ++out.stats.rounds;
     if (!run.returned_point || !run.converged) {
-      if (!run.cancelled && !run.time_limit && geometry.rover_planes_at &&
+      if (!run.cancelled && !run.time_limit && !run.budget_exceeded && geometry.rover_planes_at &&
           fix_end(round,
                   "ended " + run.status + (run.message.empty() ? "" : " (" + run.message + ")"))) {
         continue;

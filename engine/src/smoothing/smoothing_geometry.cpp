@@ -240,7 +240,15 @@ void SmoothingNlp::EvalForbidden(const Block& b, const double* x, double* g, dou
   double z[6];
   IntervalBase(x, b.interval, z);
   const double dt = spline_.Times()[b.interval] - spline_.Times()[b.interval - 1];
-  for (int k = 0; k <= samples_; ++k) {
+  // A fixed base pose (start_base, goal_base, fix_last) is a constant sample: the DDP accepted
+  // it, and the row's clearance (1 cm for the rectangle) could make it an infeasible constant.
+  // It is left out of the soft minimum (the validation still checks it), unless every sample is.
+  const bool fixed_from = BaseFixed(b.interval - 1);
+  const bool fixed_to = BaseFixed(b.interval);
+  const bool keep_all = samples_ <= 1 && fixed_from && fixed_to;
+  const int k0 = fixed_from && !keep_all ? 1 : 0;
+  const int k1 = fixed_to && !keep_all ? samples_ - 1 : samples_;
+  for (int k = k0; k <= k1; ++k) {
     const BaseSample base = EvaluateBase(motion_, z, static_cast<double>(k) / samples_, dt);
     const double c = std::cos(base.q[2]);
     const double sn = std::sin(base.q[2]);
@@ -258,7 +266,7 @@ void SmoothingNlp::EvalForbidden(const Block& b, const double* x, double* g, dou
             grad.x() * (-sn * f.x() - c * f.y()) + grad.y() * (c * f.x() - sn * f.y()));
         for (int v = 0; v < kBaseVars; ++v) row[v] = dq.transpose() * base.dq_dz.col(v);
       }
-      SoftMinAdd(k == 0, d, row.data(), kBaseVars, &m[r], &sum[r],
+      SoftMinAdd(k == k0, d, row.data(), kBaseVars, &m[r], &sum[r],
                  jac != nullptr ? jac + static_cast<std::ptrdiff_t>(r) * kBaseVars : nullptr);
     }
   }

@@ -70,7 +70,8 @@ void FdHessian::LagrangianGradient(const double* x, double obj_factor, const dou
   }
 }
 
-void FdHessian::Values(const double* x, double obj_factor, const double* lambda, double* values) {
+bool FdHessian::Values(const double* x, double obj_factor, const double* lambda, double* values,
+                       const std::function<bool()>& stop) {
   const int n = nlp_.VariableCount();
   LagrangianGradient(x, obj_factor, lambda, &base_);
   xp_.assign(x, x + n);
@@ -81,6 +82,7 @@ void FdHessian::Values(const double* x, double obj_factor, const double* lambda,
   auto& step = step_;
   for (std::size_t c = 0; c < by_color_.size(); ++c) {
     if (by_color_[c].empty()) continue;
+    if (stop && stop()) return false;
     for (int v : by_color_[c]) {
       step[v] = 1e-7 * std::max(1.0, std::abs(x[v]));
       xp_[v] = x[v] + step[v];
@@ -98,6 +100,7 @@ void FdHessian::Values(const double* x, double obj_factor, const double* lambda,
     const double h_cr = diff[color_[r]][c] / step[r];
     values[k] = 0.5 * (h_rc + h_cr);
   }
+  return true;
 }
 
 }  // namespace owb

@@ -6,6 +6,7 @@
 // colour (70 in all, independent of N) recovers every entry exactly up to the difference error.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "smoothing/smoothing_nlp.hpp"
@@ -18,8 +19,11 @@ class FdHessian {
   [[nodiscard]] int Nonzeros() const { return static_cast<int>(rows_.size()); }
   /// Lower triangle (row ≥ column), C indexing.
   void Structure(int* rows, int* cols) const;
-  /// σ_f ∇²f + Σ λ_r ∇²g_r at x.
-  void Values(const double* x, double obj_factor, const double* lambda, double* values);
+  /// σ_f ∇²f + Σ λ_r ∇²g_r at x. `stop` (may be empty) is asked before each of the 70 gradient
+  /// differences; when it returns true the evaluation ends there and Values returns false
+  /// (cancellation and time limits within one gradient evaluation, not one Hessian).
+  bool Values(const double* x, double obj_factor, const double* lambda, double* values,
+              const std::function<bool()>& stop = {});
 
  private:
   void LagrangianGradient(const double* x, double obj_factor, const double* lambda,

@@ -106,7 +106,8 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     if (values == nullptr) {
       hessian_->Structure(iRow, jCol);
     } else {
-      hessian_->Values(x, obj_factor, lambda, values);
+      // A stop between the gradient differences fails the evaluation; the flags say why.
+      return hessian_->Values(x, obj_factor, lambda, values, [this] { return StopRequested(); });
     }
     return true;
   }
@@ -130,12 +131,8 @@ class SmoothingTnlp final : public Ipopt::TNLP {
                              const Ipopt::IpoptData* /*ip_data*/,
                              Ipopt::IpoptCalculatedQuantities* /*ip_cq*/) override {
     run_->iterations = iter;
-    if (RequestedStop(options_, &run_->cancelled, &run_->time_limit)) return false;
+    if (StopRequested()) return false;
     if (RestorationStalled(mode, iter, inf_pr)) return false;
-    if (Clock::now() >= options_.budget) {
-      run_->budget_exceeded = true;
-      return false;
-    }
     if (options_.progress) {
       const double f = std::min(1.0, static_cast<double>(iter) / std::max(1, options_.max_iter));
       if (!options_.progress(f)) {
@@ -158,6 +155,16 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     IpoptRun* run_;
     Clock::time_point start_;
   };
+
+  // The caller's stop (cancel flag, deadline) or the stage's budget; sets the run's flag.
+  bool StopRequested() {
+    if (RequestedStop(options_, &run_->cancelled, &run_->time_limit)) return true;
+    if (Clock::now() >= options_.budget) {
+      run_->budget_exceeded = true;
+      return true;
+    }
+    return false;
+  }
 
   // Tracks the restoration phase's best constraint violation (inf_pr, of the original problem)
   // and the iteration it was reached; a phase that leaves restoration starts afresh next time.
@@ -319,6 +326,8 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     run.status = IpoptStatusName(status);
     run.converged = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
     if (run.time_limit || run.cancelled) {
+      run.status = "User_Requested_Stop";  // also when the stop came inside the FD Hessian
+      run.converged = false;
       run.message = StopMessage(run.cancelled);
     } else if (run.restoration_stalled) {
       run.status = "Restoration_Stalled";
@@ -331,6 +340,7 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
       run.message = buf;
     } else if (run.budget_exceeded) {
       run.status = "Budget_Exceeded";
+      run.converged = false;
       run.message = "stopped at the stage's time budget for this solve";
     } else if (!run.converged) {
       run.message = std::string("Ipopt did not converge: ") + run.status;

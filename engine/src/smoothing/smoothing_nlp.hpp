@@ -235,6 +235,13 @@ class SmoothingNlp {
   int AddBlock(RowKind kind, int interval, int rows, bool base_only, double lo, double hi);
   void BuildStart(const DdpResult& seed);
   void AddSlacks();
+  /// Waypoint i's base (x, y, h) is fixed by its bounds.
+  [[nodiscard]] bool BaseFixed(int i) const {
+    for (int r = 0; r < 3; ++r) {
+      if (x_l_[3 * i + r] != x_u_[3 * i + r]) return false;
+    }
+    return true;
+  }
   int AddLinear(RowKind kind, std::initializer_list<std::pair<int, double>> terms, double lo,
                 double hi);
   [[nodiscard]] PointEval EvaluatePoint(const double* x, int interval, double s) const;
