@@ -67,6 +67,42 @@ TEST(CheckGeometry, BoxCylinderAndPolytopeAgainstClosedForms) {
               1e-15);
 }
 
+// A point off a cylinder's cap, close to its axis, at random orientations: GJK's search
+// directions come nearly parallel to the axis. The cylinder's support used to project the axis
+// out of such a direction once; the rounding residue, scaled to the radius, put "support
+// points" up to 2 mm beyond the cap, and a wheel of the random sweep (seed 593) came out
+// 6.8 mm closer to a rock than it was (a false environment_collision, the plan ddp_only).
+TEST(CheckGeometry, CylinderCapDistanceNearTheAxisIsExact) {
+  // The sweep's case: wheel_fr (r 0.2, width 0.15) and a sphere of r 0.31.
+  const double h = 1.077202;
+  const Vector3d axis(-std::sin(h), std::cos(h), 0.0);
+  const Vector3d centre = Vector3d(-0.568184, 0.219559, 0.2) +
+                          Vector3d(std::cos(h) * 0.45 + std::sin(h) * 0.475,
+                                   std::sin(h) * 0.45 - std::cos(h) * 0.475, 0.0) -
+                          0.0025 * Vector3d(std::cos(h), std::sin(h), 0.0);
+  const Vector3d rock(0.415, 0.18, 0.155);
+  const Convex wheel = Convex::Cylinder(centre - 0.075 * axis, centre + 0.075 * axis, 0.2);
+  const double axial = std::abs((rock - centre).dot(axis));
+  EXPECT_LT(((rock - centre) - (rock - centre).dot(axis) * axis).norm(), 0.2);  // over the cap
+  EXPECT_NEAR(SignedDistance(wheel, Convex::Point(rock, 0.31)), axial - 0.075 - 0.31, 1e-9);
+
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 2000; ++k) {
+    const Vector3d dir = Vector3d(u(rng), u(rng), u(rng)).normalized();
+    const Vector3d c(u(rng), u(rng), u(rng));
+    const double half = 0.05 + 0.1 * (u(rng) + 1.0);
+    const double r = 0.1 + 0.1 * (u(rng) + 1.0);
+    const Convex cyl = Convex::Cylinder(c - half * dir, c + half * dir, r);
+    // A point over the cap, within r/4 of the axis, 0.01–0.5 beyond the cap.
+    const Vector3d side = dir.unitOrthogonal();
+    const double gap = 0.01 + 0.245 * (u(rng) + 1.0);
+    const Vector3d p =
+        c + (half + gap) * dir * (k % 2 == 0 ? 1.0 : -1.0) + 0.25 * r * u(rng) * side;
+    EXPECT_NEAR(SignedDistance(cyl, Convex::Point(p, 0.0)), gap, 1e-9) << k;
+  }
+}
+
 TEST(CheckPlanar, PolygonDistanceAndBoundaryRule) {
   const Polygon2 sq = {Vector2d(0, 0), Vector2d(1, 0), Vector2d(1, 1), Vector2d(0, 1)};
   EXPECT_NEAR(PolygonSignedDistance(sq, Vector2d(0.5, 0.25)), -0.25, 1e-15);

@@ -70,13 +70,21 @@ Eigen::Vector3d Convex::CoreSupport(const Eigen::Vector3d& d) const {
     }
     case CoreKind::kCylinder: {
       const Eigen::Vector3d axis = b - a;
-      const double len2 = axis.squaredNorm();
+      const double len = axis.norm();
       Eigen::Vector3d end = d.dot(a) >= d.dot(b) ? a : b;  // not const: returned
       Eigen::Vector3d d_perp = d;
-      if (len2 > 0.0) d_perp -= (d.dot(axis) / len2) * axis;
+      if (len > 0.0) {
+        // Two projections: for d nearly along the axis one leaves a rounding residue along it
+        // that the scaling to the radius below would blow up (a "support point" mm beyond the
+        // cap, found by the random sweep: a wheel 6.8 mm closer to a sphere than it was).
+        const Eigen::Vector3d u = axis / len;
+        d_perp -= d.dot(u) * u;
+        d_perp -= d_perp.dot(u) * u;
+      }
       const double n = d_perp.norm();
-      // A direction along the axis: any rim point is a support point; the centre is not.
-      if (n <= 1e-15 * std::max(1.0, d.norm())) return end;
+      // A direction (almost) along the axis: the cap's centre is a support point to within
+      // radius × n/|d| of the support value.
+      if (n <= 1e-12 * d.norm()) return end;
       return end + (cylinder_radius / n) * d_perp;
     }
     case CoreKind::kPolytope: {
