@@ -4,7 +4,8 @@
 //   converge, the stage solves again from the seed with the finite-difference Hessian, within a
 //   budget of its own that is not the caller's time limit;
 // - the rectangle footprint's forbidden rows keep the perimeter 2·kSweepInflation clear, the
-//   margin of the path test that validates them (docs/smoothing.md, "Geometry rows").
+//   margin of the path test that validates them (docs/smoothing.md, "Geometry rows");
+// - the forward rows of `arc` without reverse keep ℓ clear of the limit rule's 1e-12 m.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -173,6 +174,16 @@ TEST(RectangleFootprint, ForbiddenRowsLeaveAFixedPoseOut) {
   EXPECT_NEAR(free_lo, kRectangleForbiddenClearance, 1e-4);
   EXPECT_LT(free_value, free_lo);    // the 7 mm sample counts: the seed breaks the row
   EXPECT_GT(fixed_value, fixed_lo);  // left out at the fixed pose: the row is met
+}
+
+// Sweep seed 587: `arc` without reverse; the DDP holds the base still in intervals 1 and 2. The
+// forward rows (ℓ ≥ 0) came out -1.4e-11 m there, within Ipopt's constraint tolerance and the
+// validation's old 1e-6 m, but not the limit rule's 1e-12 m that the checker applies: the plan
+// failed its check and was ddp_only. The rows now ask for ℓ ≥ 1e-7 m and the validation
+// applies the limit rule.
+TEST(ArcModel, ForwardRowsMeetTheLimitRule) {
+  const SmoothingOutcome out = SmoothSweepCase("arc_no_reverse_held_still.json");
+  ASSERT_TRUE(out.success);
 }
 
 }  // namespace

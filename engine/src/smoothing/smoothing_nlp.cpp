@@ -296,7 +296,14 @@ void SmoothingNlp::BuildBlocks() {
     const bool moves = motion_ == BaseMotion::kArc || kinds_[i] == BaseMotionKind::kTranslate;
     if (moves && ps.constraints.rolling) {
       AddBlock(RowKind::kLateral, i, 1, true, 0.0, 0.0);
-      if (!ps.allow_reverse) AddBlock(RowKind::kForward, i, 1, true, 0.0, kInfinity);
+      // ℓ ≥ kGeometrySafety: Ipopt's constraint violation must not leave ℓ a few 1e-11 m below
+      // 0, which the limit rule's 1e-12 m rejects (random sweep seed 587: an `arc` interval the
+      // DDP held still came out 1.4e-11 m backwards). Not when both ends are fixed: ℓ is then a
+      // constant the DDP accepted.
+      const bool both_fixed = BaseFixed(i - 1) && BaseFixed(i);
+      if (!ps.allow_reverse) {
+        AddBlock(RowKind::kForward, i, 1, true, both_fixed ? 0.0 : kGeometrySafety, kInfinity);
+      }
     }
     if (moves && ps.constraints.base_limits) {
       const double len = problem_.robot.base.v_max * (times[i] - times[i - 1]);

@@ -222,7 +222,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       const double e = LateralDisplacement(motion, z, nullptr);
       if (!(std::abs(e) <= kWaypointTolerance))
         out.Add("rolling", wps[i].t, e, kWaypointTolerance, iv);
-      if (!ps.allow_reverse && LongitudinalDisplacement(motion, z, nullptr) < -kWaypointTolerance) {
+      // The limit rule of problem.md for ℓ ≥ 0 (the checker's): ℓ ≥ -1e-12 m.
+      if (!ps.allow_reverse && !Meets(-LongitudinalDisplacement(motion, z, nullptr), 0.0)) {
         out.Add("rolling_reverse", wps[i].t, LongitudinalDisplacement(motion, z, nullptr), 0.0, iv);
       }
     }
