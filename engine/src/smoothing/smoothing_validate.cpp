@@ -208,14 +208,16 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
     const BaseMotionKind kind = nlp.IntervalKind(i);
     const bool moves = motion == BaseMotion::kArc || kind == BaseMotionKind::kTranslate;
     if (motion == BaseMotion::kTurnInPlace) {
+      // The checker's "unchanged" (1e-9 m or rad); the kinds' rows are linear equalities, which
+      // Ipopt meets to rounding.
+      constexpr double kUnchanged = 1e-9;
       if ((kind == BaseMotionKind::kRotate || kind == BaseMotionKind::kStay) &&
-          chord > kWaypointTolerance) {
-        out.Add("base_motion_kind", wps[i].t, chord, kWaypointTolerance, iv + " moves in a turn");
+          chord > kUnchanged) {
+        out.Add("base_motion_kind", wps[i].t, chord, kUnchanged, iv + " moves in a turn");
       }
       if ((kind == BaseMotionKind::kTranslate || kind == BaseMotionKind::kStay) &&
-          std::abs(dh) > kWaypointTolerance) {
-        out.Add("base_motion_kind", wps[i].t, dh, kWaypointTolerance,
-                iv + " turns in a translation");
+          std::abs(dh) > kUnchanged) {
+        out.Add("base_motion_kind", wps[i].t, dh, kUnchanged, iv + " turns in a translation");
       }
     }
     if (moves && ps.constraints.rolling) {
