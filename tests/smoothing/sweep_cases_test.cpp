@@ -1,14 +1,13 @@
 // Smoothing cases found by the random sweep (tools/sweep/random_sweep.py, 2026-12-20), each a
 // plan that used to end ddp_only with a feasible, cheaper smoothed trajectory within reach:
 // - the Newton start (docs/smoothing.md, "Newton start"): when the limited-memory solve does not
-//   converge, the stage solves again from the seed with the finite-difference Hessian, within a
-//   budget of its own that is not the caller's time limit;
+//   converge, the stage solves again from the seed with the finite-difference Hessian, with an
+//   iteration cap of its own;
 // - the rectangle footprint's forbidden rows keep the perimeter 2·kSweepInflation clear, the
 //   margin of the path test that validates them (docs/smoothing.md, "Geometry rows");
 // - the forward rows of `arc` without reverse keep ℓ clear of the limit rule's 1e-12 m.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
 #include "check/checker.hpp"
@@ -73,25 +72,16 @@ TEST(RectangleFootprint, ForbiddenRowsKeepThePathTestsMargin) {
   EXPECT_TRUE(out.smoothed.solver.message.empty()) << out.smoothed.solver.message;
 }
 
-// The budget stops a solve with a status of its own: the caller's time limit is not reported.
-TEST(NewtonStart, BudgetStopsASolveWithoutCallingItTheTimeLimit) {
-  const Problem p = test::LineProblem(6);
-  DdpResult seed;
-  ASSERT_TRUE(test::IkSeed(p, test::LineBases(6), &seed));
-  const SmoothingNlp nlp(p, seed);
-  IpoptRunOptions opt;
-  opt.hessian = SmoothingHessian::kFiniteDifference;
-  opt.budget = std::chrono::steady_clock::now();
-  const IpoptRun run = RunIpopt(nlp, nlp.StartPoint(), opt);
-  EXPECT_TRUE(run.budget_exceeded);
-  EXPECT_FALSE(run.time_limit);
-  EXPECT_FALSE(run.converged);
-  EXPECT_EQ(run.status, "Budget_Exceeded");
-  // Without a budget the same solve converges.
-  opt.budget = std::chrono::steady_clock::time_point::max();
-  const IpoptRun free_run = RunIpopt(nlp, nlp.StartPoint(), opt);
-  EXPECT_TRUE(free_run.converged) << free_run.status << ": " << free_run.message;
-  EXPECT_FALSE(free_run.budget_exceeded);
+// The Newton start's iteration cap: deterministic (a wall-clock budget made the same plan
+// optimal or ddp_only depending on the machine's load: sweep seed 591), about the same work for
+// any number of waypoints, never above the scenario's max_iter.
+TEST(NewtonStart, IterationCapScalesWithTheWaypoints) {
+  EXPECT_EQ(NewtonStartIterations(500, 3), 500);
+  EXPECT_EQ(NewtonStartIterations(500, 7), 214);
+  EXPECT_EQ(NewtonStartIterations(500, 40), 37);
+  EXPECT_EQ(NewtonStartIterations(500, 1000), 20);
+  EXPECT_EQ(NewtonStartIterations(40, 3), 40);
+  EXPECT_EQ(NewtonStartIterations(10, 1000), 10);
 }
 
 // The finite-difference Hessian asks for a stop before each gradient difference, so a cancel or

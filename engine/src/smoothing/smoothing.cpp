@@ -26,11 +26,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kMaxRounds = 6;  // solve rounds: geometry rows, the shadow steps
-// The Newton start's time budget: kNewtonBudgetFactor × the stage's time before it, at least
-// kNewtonBudgetMin seconds (and never past the caller's time limit).
-constexpr double kNewtonBudgetFactor = 2.0;
-constexpr double kNewtonBudgetMin = 1.0;       // s
+constexpr int kMaxRounds = 6;                  // solve rounds: geometry rows, the shadow steps
 constexpr double kCollisionActivation = 0.25;  // m beyond the margin: rows from the seed
 constexpr double kForbiddenActivation = 0.5;   // m
 constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP tolerance slacks
@@ -38,6 +34,11 @@ constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP toleran
 // below this), and it shrinks an interval's tolerance² by the excess² and this factor.
 constexpr double kTcpRepairPenalty = 1e-6;
 constexpr double kTcpRepairShrink = 0.99;
+// The Newton start's iteration cap, NewtonStartIterations: kNewtonWork / N (a finite-difference
+// Hessian costs up to about 7 ms per waypoint on this machine, so about 10 s whatever N), at
+// least kNewtonMinIterations, at most the scenario's max_iter.
+constexpr int kNewtonWork = 1500;
+constexpr int kNewtonMinIterations = 20;
 
 /// Geometry rows near contact on the trajectory x of `nlp` (the seed spline at first).
 void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vector<double>& x,
@@ -226,7 +227,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
     ++out.stats.rounds;
     if (!run.returned_point || !run.converged) {
-      if (!run.cancelled && !run.time_limit && !run.budget_exceeded && geometry.rover_planes_at &&
+      if (!run.cancelled && !run.time_limit && geometry.rover_planes_at &&
           fix_end(round,
                   "ended " + run.status + (run.message.empty() ? "" : " (" + run.message + ")"))) {
         continue;
@@ -348,6 +349,10 @@ bool AnotherStart(const Problem& problem, const DdpResult& seed, const Smoothing
 
 }  // namespace
 
+int NewtonStartIterations(int max_iter, int waypoints) {
+  return std::min(max_iter, std::max(kNewtonMinIterations, kNewtonWork / std::max(1, waypoints)));
+}
+
 SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
                                   const SmoothingControls& controls) {
   const Clock::time_point start = Clock::now();
@@ -427,8 +432,9 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // feasible point that no longer lowers the cost while the dual infeasibility oscillates above
   // the tolerance (small tasks, whose cost is tiny against the waypoint equalities), or end at
   // a point of local infeasibility; the finite-difference Hessian's Newton steps converge from
-  // the seed in most such cases (docs/smoothing.md, "Newton start"). Its budget: twice the
-  // stage's time so far, at least kNewtonBudgetMin, within the caller's time limit.
+  // the seed in most such cases (docs/smoothing.md, "Newton start"). Its iterations are
+  // capped by NewtonStartIterations (about 10 s of finite-difference Hessians here whatever
+  // the size), and the caller's time limit applies.
   const std::string first_status = out.smoothed.solver.status;
   if (!out.success && !out.cancelled && !out.time_limit &&
       opt.hessian == SmoothingHessian::kLimitedMemory &&
@@ -436,10 +442,7 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
        first_status == "Infeasible_Problem_Detected")) {
     IpoptRunOptions opt_n = opt;
     opt_n.hessian = SmoothingHessian::kFiniteDifference;
-    const double spent = std::chrono::duration<double>(Clock::now() - start).count();
-    opt_n.budget =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                           std::max(kNewtonBudgetMin, kNewtonBudgetFactor * spent)));
+    opt_n.max_iter = NewtonStartIterations(opt.max_iter, n);
     const std::string before = "the limited-memory start ended " + first_status + " after " +
                                std::to_string(out.smoothed.solver.iterations) + " iterations";
     if (AnotherStart(

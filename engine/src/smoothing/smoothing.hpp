@@ -59,6 +59,11 @@ struct SmoothingOutcome {
   SmoothingStats stats;
 };
 
+/// The Newton start's iteration cap (docs/smoothing.md, "Newton start"): min(max_iter,
+/// max(20, 1500 / waypoints)). Deterministic, unlike a time budget; the finite-difference
+/// Hessian's cost per iteration grows with the number of waypoints.
+int NewtonStartIterations(int max_iter, int waypoints);
+
 /// Smooths the DDP solution `seed` (one q per waypoint, unwrapped or not, with its base_motion
 /// kinds). Never throws for infeasibility or limits: they are in the outcome.
 SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,

@@ -156,15 +156,8 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     Clock::time_point start_;
   };
 
-  // The caller's stop (cancel flag, deadline) or the stage's budget; sets the run's flag.
-  bool StopRequested() {
-    if (RequestedStop(options_, &run_->cancelled, &run_->time_limit)) return true;
-    if (Clock::now() >= options_.budget) {
-      run_->budget_exceeded = true;
-      return true;
-    }
-    return false;
-  }
+  // The caller's stop (cancel flag, deadline); sets the run's flag.
+  bool StopRequested() { return RequestedStop(options_, &run_->cancelled, &run_->time_limit); }
 
   // Tracks the restoration phase's best constraint violation (inf_pr, of the original problem)
   // and the iteration it was reached; a phase that leaves restoration starts afresh next time.
@@ -338,10 +331,6 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
                     run.restoration_violation, 100.0 * kRestorationProgress,
                     options.restoration_stall_iterations);
       run.message = buf;
-    } else if (run.budget_exceeded) {
-      run.status = "Budget_Exceeded";
-      run.converged = false;
-      run.message = "stopped at the stage's time budget for this solve";
     } else if (!run.converged) {
       run.message = std::string("Ipopt did not converge: ") + run.status;
     }

@@ -38,9 +38,6 @@ struct IpoptRunOptions {
   /// Ipopt's monotone (Fiacco–McCormick) barrier update instead of the adaptive one: the
   /// stage's second start when the first converged to a point costlier than the seed.
   bool monotone_mu = false;
-  /// The stage's own limit for this solve (not the caller's time limit): past it the run stops
-  /// with status "Budget_Exceeded" (IpoptRun::budget_exceeded), checked every iteration.
-  std::chrono::steady_clock::time_point budget = std::chrono::steady_clock::time_point::max();
 };
 
 /// The stop requested now, if any (the cancel flag first, then the deadline): sets *cancelled
@@ -64,9 +61,8 @@ struct IpoptRun {
   /// restoration_violation is the smallest constraint violation it reached (Ipopt's inf_pr).
   bool restoration_stalled = false;
   double restoration_violation = 0.0;
-  bool budget_exceeded = false;  ///< stopped at IpoptRunOptions::budget
-  std::string status;            ///< ApplicationReturnStatus name
-  std::string message;           ///< a sentence for the result
+  std::string status;   ///< ApplicationReturnStatus name
+  std::string message;  ///< a sentence for the result
   std::vector<double> x;
   IpoptMultipliers multipliers;  ///< with x
   int iterations = 0;
