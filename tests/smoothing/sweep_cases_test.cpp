@@ -176,5 +176,31 @@ TEST(ArcModel, ForwardRowsMeetTheLimitRule) {
   ASSERT_TRUE(out.success);
 }
 
+// Sweep seed 309: the base stays, the arm moves a little, no target: the cost is the velocity
+// energy alone, and a spline from rest to rest costs more than the seed's linear start and stop
+// (at least 1.2× for one interval). The stage keeps the seed (problem.md §6), and the message
+// says why and what frees the ends; with rest_to_rest false the same task smooths.
+TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
+  Problem p;
+  std::string error;
+  ASSERT_TRUE(ReadScenarioFile(
+      std::string(OWB_SOURCE_DIR) + "/tests/data/smoothing/rest_to_rest_costs_more.json", &p,
+      &error))
+      << error;
+  ASSERT_TRUE(p.planner.smoothing.rest_to_rest);
+  const NodeChecks checks(p);
+  const DdpOutcome ddp = SolveDdp(p, checks, DdpControls{});
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_FALSE(out.success);
+  EXPECT_NE(out.smoothed.solver.message.find("costs more than the DDP seed"), std::string::npos);
+  EXPECT_NE(out.smoothed.solver.message.find("rest_to_rest false frees the ends"),
+            std::string::npos)
+      << out.smoothed.solver.message;
+  p.planner.smoothing.rest_to_rest = false;
+  const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
+}
+
 }  // namespace
 }  // namespace owb

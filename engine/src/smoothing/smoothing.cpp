@@ -428,6 +428,16 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     AnotherStart(problem, seed, controls, opt2, geometry, seed_x,
                  "; a second start (monotone barrier) did not do better: ", &out);
   }
+  if (!out.success && out.lost_to_seed && problem.planner.smoothing.rest_to_rest) {
+    // Over one interval a move from rest to rest costs at least 1.2× the velocity energy of the
+    // linear move between the same ends (∫v² ≥ 6/5·D²/T): on tasks whose cost is mostly the
+    // velocity term, the seed can win by construction (measured: 4 of 5 such sweep plans smooth
+    // with rest_to_rest false).
+    out.smoothed.solver.message +=
+        "; the spline starts and stops at rest (rest_to_rest) and the seed's linear "
+        "interpolation does not, which can cost more than the seed: rest_to_rest false frees "
+        "the ends";
+  }
   // A Newton start when the limited-memory solve did not converge: L-BFGS's tail can sit at a
   // feasible point that no longer lowers the cost while the dual infeasibility oscillates above
   // the tolerance (small tasks, whose cost is tiny against the waypoint equalities), or end at
