@@ -36,13 +36,17 @@ std::string Write(const PlanResult& r, const std::string& name) {
   return path;
 }
 
+PlanResult PlanAtOneThread(const Problem& problem) {
+  PlanControls controls;
+  controls.threads = 1;
+  return Plan(problem, controls);
+}
+
 TEST(CheckCli, ExitCodes) {
   Problem problem;
   std::string error;
   ASSERT_TRUE(ReadScenarioFile(kScenario, &problem, &error)) << error;
-  PlanControls controls;
-  controls.threads = 1;
-  const PlanResult plan = Plan(problem, controls);
+  const PlanResult plan = PlanAtOneThread(problem);
   ASSERT_TRUE(plan.has_ddp) << plan.message;
   EXPECT_EQ(RunCheck(kScenario, Write(plan, "check_cli_ok.json")), 0);
 
@@ -72,9 +76,7 @@ TEST(CheckCli, ArcPlanPassesAsWritten) {
   problem.planner.base_motion = BaseMotion::kArc;
   const Eigen::Vector3d last = problem.task.waypoints.back().p;
   problem.environment.target = Eigen::Vector3d(last.x() + 0.3, last.y() + 0.2, 0.0);
-  PlanControls controls;
-  controls.threads = 1;
-  const PlanResult plan = Plan(problem, controls);
+  const PlanResult plan = PlanAtOneThread(problem);
   ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.message;
   PlanResult back;
   ASSERT_TRUE(ReadResultFile(Write(plan, "check_cli_arc.json"), &back, &error)) << error;
@@ -99,9 +101,7 @@ TEST(CheckCli, OptimalPlanJudgesItsDdpTrajectoryAtTheWaypoints) {
   Problem problem;
   std::string error;
   ASSERT_TRUE(ReadScenarioFile(scenario, &problem, &error)) << error;
-  PlanControls controls;
-  controls.threads = 1;
-  const PlanResult plan = Plan(problem, controls);
+  const PlanResult plan = PlanAtOneThread(problem);
   ASSERT_EQ(plan.status, PlanStatus::kOptimal) << plan.message;
   EXPECT_EQ(RunCheck(scenario, Write(plan, "check_cli_between.json")), 0);
 

@@ -24,17 +24,23 @@
 namespace owb {
 namespace {
 
-// A scenario of tests/data/smoothing/ with its DDP plan (1 thread), smoothed; the outcome must
-// succeed, cost less than the seed and pass the independent checker.
-SmoothingOutcome SmoothSweepCase(const std::string& file) {
-  Problem p;
+// A scenario of tests/data/smoothing/ and its DDP plan (1 thread), which must be optimal.
+DdpOutcome LoadSweepCase(const std::string& file, Problem* p) {
   std::string error;
   EXPECT_TRUE(
-      ReadScenarioFile(std::string(OWB_SOURCE_DIR) + "/tests/data/smoothing/" + file, &p, &error))
+      ReadScenarioFile(std::string(OWB_SOURCE_DIR) + "/tests/data/smoothing/" + file, p, &error))
       << error;
-  const NodeChecks checks(p);
-  const DdpOutcome ddp = SolveDdp(p, checks, DdpControls{});
+  const NodeChecks checks(*p);
+  DdpOutcome ddp = SolveDdp(*p, checks, DdpControls{});
   EXPECT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
+  return ddp;
+}
+
+// That case smoothed; the outcome must succeed, cost less than the seed and pass the
+// independent checker.
+SmoothingOutcome SmoothSweepCase(const std::string& file) {
+  Problem p;
+  const DdpOutcome ddp = LoadSweepCase(file, &p);
   SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
   EXPECT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
   if (!out.success) return out;
@@ -182,15 +188,9 @@ TEST(ArcModel, ForwardRowsMeetTheLimitRule) {
 // says why and what frees the ends; with rest_to_rest false the same task smooths.
 TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
   Problem p;
-  std::string error;
-  ASSERT_TRUE(ReadScenarioFile(
-      std::string(OWB_SOURCE_DIR) + "/tests/data/smoothing/rest_to_rest_costs_more.json", &p,
-      &error))
-      << error;
+  const DdpOutcome ddp = LoadSweepCase("rest_to_rest_costs_more.json", &p);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
   ASSERT_TRUE(p.planner.smoothing.rest_to_rest);
-  const NodeChecks checks(p);
-  const DdpOutcome ddp = SolveDdp(p, checks, DdpControls{});
-  ASSERT_EQ(ddp.status, PlanStatus::kOptimal) << ddp.message;
   const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
   EXPECT_FALSE(out.success);
   EXPECT_NE(out.smoothed.solver.message.find("costs more than the DDP seed"), std::string::npos);

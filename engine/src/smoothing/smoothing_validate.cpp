@@ -225,9 +225,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       if (!(std::abs(e) <= kWaypointTolerance))
         out.Add("rolling", wps[i].t, e, kWaypointTolerance, iv);
       // The limit rule of problem.md for ℓ ≥ 0 (the checker's): ℓ ≥ -1e-12 m.
-      if (!ps.allow_reverse && !Meets(-LongitudinalDisplacement(motion, z, nullptr), 0.0)) {
-        out.Add("rolling_reverse", wps[i].t, LongitudinalDisplacement(motion, z, nullptr), 0.0, iv);
-      }
+      const double l = LongitudinalDisplacement(motion, z, nullptr);
+      if (!ps.allow_reverse && !Meets(-l, 0.0)) out.Add("rolling_reverse", wps[i].t, l, 0.0, iv);
     }
     if (geometry.forbidden != nullptr) {
       const BasePath path{{z[0], z[1], z[2]}, {z[3], z[4], z[5]}, motion};
