@@ -457,3 +457,70 @@ TEST(CollisionModel, SwitchedOffConstraintsHoldAndShadowNeedsSun) {
 
 }  // namespace
 }  // namespace owb
+
+namespace owb {
+namespace {
+
+// Random sweep --wide seed 1133: the chassis (a box, so FCL's libccd EPA) deep inside a box
+// obstacle at an Ipopt iterate of the smoothing; EPA threw "Cannot compute face normal for a
+// degenerate (zero-area) triangle" and the plan ended with an internal error. The pose is the
+// one FCL printed (its transforms to 19 digits).
+TEST(CollisionModel, BoxBoxPenetrationThatDefeatsEpaStillGivesADepth) {
+  const RobotModel robot = MakeAnalog1Iiwa14();
+  Environment env;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.linear() << 0.91282852744025688718, 0.40834309041693378495, 0, -0.40834309041693378495,
+      0.91282852744025688718, 0, 0, 0, 1;
+  X_WO.translation() = V3(1.161000000000000032, -0.61099999999999998757, 0.23000000000000000999);
+  Obstacle box = MakeBox(V3::Zero(), V3(0.532, 0.757, 0.46), 0.0);
+  box.X_WO = X_WO;
+  env.obstacles.push_back(box);
+  const CollisionModel model(robot, env, PlannerSettings{});
+  CollisionData data(model);
+  Config c;
+  c.X_WB.setIdentity();
+  c.X_WB.linear() << -0.18055019478351264084, 0.98356577165110603556, 0, -0.98356577165110603556,
+      -0.18055019478351264084, 0, 0, 0, 1;
+  c.X_WB.translation() = V3(0.6103438957288493949, -1.1650319505120723118, 0.0);
+  kern::ArmQ q{};
+  kern::ArmSkeleton s;
+  kern::ForwardSkeleton(robot.Arm(), q, &s);
+  SkeletonPoints(s, robot.tool_length, c.X_WB * robot.X_BM, &c.p_W);
+  std::vector<PairDistance> d(model.Pairs().size());
+  ASSERT_NO_THROW(
+      model.SignedDistances(c.X_WB, c.p_W, std::numeric_limits<double>::infinity(), &data, d));
+  int chassis = -1;
+  for (std::size_t k = 0; k < model.Pairs().size(); ++k) {
+    const auto& p = model.Pairs()[k];
+    if (p.kind == PairKind::kEnvironment && robot.bodies[p.a].name == "chassis")
+      chassis = static_cast<int>(k);
+  }
+  ASSERT_GE(chassis, 0);
+  // The depth by the separating axis theorem: the smallest overlap of the two boxes' projections
+  // over their 15 candidate axes (face normals, edge cross products) is the exact depth.
+  const Eigen::Matrix3d Ra = c.X_WB.linear();
+  const V3 ca = c.X_WB * V3(0.0, 0.0, 0.35);
+  const V3 ha(0.6, 0.4, 0.2);
+  const Eigen::Matrix3d Rb = X_WO.linear();
+  const V3 hb = 0.5 * V3(0.532, 0.757, 0.46);
+  std::vector<V3> axes;
+  for (int i = 0; i < 3; ++i) {
+    axes.push_back(Ra.col(i));
+    axes.push_back(Rb.col(i));
+    for (int j = 0; j < 3; ++j) {
+      const V3 x = Ra.col(i).cross(Rb.col(j));
+      if (x.norm() > 1e-9) axes.push_back(x.normalized());
+    }
+  }
+  double depth = std::numeric_limits<double>::infinity();
+  for (const V3& n : axes) {
+    const double ra = (Ra.transpose() * n).cwiseAbs().dot(ha);
+    const double rb = (Rb.transpose() * n).cwiseAbs().dot(hb);
+    depth = std::min(depth, ra + rb - std::abs(n.dot(X_WO.translation() - ca)));
+  }
+  ASSERT_GT(depth, 0.0);
+  EXPECT_NEAR(d[chassis].distance, -depth, 1e-6);
+}
+
+}  // namespace
+}  // namespace owb

@@ -12,12 +12,16 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <utility>
 
 #include "collision/fcl_impl.hpp"
 
 namespace owb::collision_detail {
 namespace {
+
+// The least depth FclWitness reports for shapes in contact when FCL gives none, m.
+constexpr double kLeastDepth = 1e-9;
 
 using V3 = Eigen::Vector3d;
 
@@ -77,15 +81,44 @@ void MakeFcl(const Shape& s, const CollisionModelImpl& impl, FclShape* f) {
 
 V3 AabbCentre(const Shape& s) { return 0.5 * (s.lo + s.hi); }
 
+// FCL's signed distance with `solver`; false when FCL throws (libccd's EPA rejects some deep
+// penetrations: "Cannot compute face normal for a degenerate (zero-area) triangle"; FCL's own
+// GJK/EPA, GST_INDEP, solved the one found, random sweep --wide seed 1133).
+bool TryFclDistance(const FclShape& fa, const FclShape& fb, fcl::GJKSolverType solver,
+                    fcl::DistanceResultd* result) {
+  try {
+    fcl::DistanceRequestd request(true, true);
+    request.gjk_solver_type = solver;
+    result->clear();
+    fcl::distance(fa.geom, fa.tf, fb.geom, fb.tf, request, *result);
+    return std::isfinite(result->min_distance);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 void FclWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl, kern::Witness* w) {
   FclShape fa;
   FclShape fb;
   MakeFcl(a, impl, &fa);
   MakeFcl(b, impl, &fb);
-  fcl::DistanceRequestd request(true, true);
-  request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::DistanceResultd result;
-  fcl::distance(fa.geom, fa.tf, fb.geom, fb.tf, request, result);
+  const bool ok = TryFclDistance(fa, fb, fcl::GST_LIBCCD, &result) ||
+                  TryFclDistance(fa, fb, fcl::GST_INDEP, &result);
+  if (!ok) {
+    // No depth from FCL at all: the shapes are in contact (EPA runs only then), so report a
+    // penetration as deep as the bounding boxes' overlap along its thinnest axis, the normal
+    // between their centres (an estimate for gradients; the verdict "in contact" is exact).
+    const V3 overlap = a.hi.cwiseMin(b.hi) - a.lo.cwiseMax(b.lo);
+    const V3 c = AabbCentre(b) - AabbCentre(a);
+    w->distance = -std::max(overlap.cwiseMax(0.0).minCoeff(), kLeastDepth);
+    w->normal = c.norm() > 1e-12 ? V3(c.normalized()) : V3::UnitX();
+    w->p_a = AabbCentre(a);
+    w->p_b = w->p_a + w->distance * w->normal;  // the convention normal = (p_b - p_a) / distance
+    w->s = 0.0;
+    w->t = 0.0;
+    return;
+  }
   w->distance = result.min_distance;
   w->p_a = result.nearest_points[0];
   w->p_b = result.nearest_points[1];
@@ -112,8 +145,12 @@ double FclDistance(const Shape& a, const Shape& b, const CollisionModelImpl& imp
   fcl::DistanceRequestd request(false, false);
   request.gjk_solver_type = fcl::GST_LIBCCD;
   fcl::DistanceResultd result;
-  const double d = fcl::distance(fa.geom, fa.tf, fb.geom, fb.tf, request, result);
-  return d > 0.0 ? d : -1.0;  // in contact: no depth on this path
+  try {
+    const double d = fcl::distance(fa.geom, fa.tf, fb.geom, fb.tf, request, result);
+    return d > 0.0 ? d : -1.0;  // in contact: no depth on this path
+  } catch (const std::exception&) {
+    return -1.0;  // FCL failed: reported as contact, never as clearance
+  }
 }
 
 }  // namespace
