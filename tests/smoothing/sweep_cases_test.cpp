@@ -5,7 +5,9 @@
 //   iteration cap of its own;
 // - the rectangle footprint's forbidden rows keep the perimeter 2·kSweepInflation clear, the
 //   margin of the path test that validates them (docs/smoothing.md, "Geometry rows");
-// - the forward rows of `arc` without reverse keep ℓ clear of the limit rule's 1e-12 m.
+// - the forward rows of `arc` without reverse keep ℓ clear of the limit rule's 1e-12 m;
+// - the forbidden repair round raises an interval's forbidden clearance where the exact base
+//   path entered an area between the rows' samples.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -200,6 +202,16 @@ TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
   p.planner.smoothing.rest_to_rest = false;
   const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
   EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
+}
+
+// Random sweep --wide seed 1021: `arc`, rectangle footprint, a polygon beside the path. The
+// forbidden rows hold the clearance at their samples, but the optimum's arc on interval 1
+// bulged into the polygon between two of them, the validation's exact path test rejected it
+// and the plan was ddp_only. The repair round raises that interval's clearance (1e-4 m, then
+// ×3 per round) with rows for every footprint point, warm, until the exact path is clear.
+TEST(ForbiddenRepair, AnArcThatEntersAnAreaBetweenTheSamplesIsRepaired) {
+  const SmoothingOutcome out = SmoothSweepCase("forbidden_arc_bulge.json");
+  EXPECT_GE(out.stats.rounds, 2);
 }
 
 }  // namespace

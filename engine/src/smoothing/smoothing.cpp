@@ -9,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,6 +35,9 @@ constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP toleran
 // below this), and it shrinks an interval's tolerance² by the excess² and this factor.
 constexpr double kTcpRepairPenalty = 1e-6;
 constexpr double kTcpRepairShrink = 0.99;
+// The forbidden repair round (RepairForbidden): the first extra clearance, m, and the largest.
+constexpr double kForbiddenRepairStep = 1e-4;
+constexpr double kForbiddenRepairMax = 0.03;
 // The Newton start's iteration cap, NewtonStartIterations: kNewtonWork / N (a finite-difference
 // Hessian costs up to about 7 ms per waypoint on this machine, so about 10 s whatever N), at
 // least kNewtonMinIterations, at most the scenario's max_iter.
@@ -158,6 +162,45 @@ Trajectory SampleTrajectory(const Problem& problem, const SmoothingNlp& nlp,
   return tr;
 }
 
+// %.7g: enough digits for costs of any scale (std::to_string's %f printed 0.000011 > 0.000011).
+std::string Number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", v);
+  return buf;
+}
+
+// "tcp_tolerance (interval 27, 0.0200857 vs 0.02)"; a violation without a quantity (an exact
+// path test: value and limit 0) gives only its detail.
+std::string ViolationPhrase(const Violation& v) {
+  if (v.value == 0.0 && v.limit == 0.0) return v.constraint + " (" + v.detail + ")";
+  return v.constraint + " (" + v.detail + ", " + Number(v.value) + " vs " + Number(v.limit) + ")";
+}
+
+// The forbidden repair round: the rows hold the clearance at their samples, but the exact base
+// path can enter an area between them (an arc bulging into an edge by ~κΔs²/8, a segment
+// cutting a corner). Each such interval gets rows for every footprint point and its rows'
+// clearance raised (kForbiddenRepairStep, then ×3 per round, up to kForbiddenRepairMax);
+// false when no interval can be raised further.
+bool RepairForbidden(const Problem& problem, const ValidationReport& report,
+                     SmoothingGeometry* geometry) {
+  const int points = static_cast<int>(FootprintPoints(problem).size());
+  bool changed = false;
+  for (const int i : report.forbidden_path) {
+    const double extra = geometry->ForbiddenExtra(i);
+    const double next = std::max(kForbiddenRepairStep, 3.0 * extra);
+    if (next > kForbiddenRepairMax) continue;
+    if (geometry->forbidden_extra.size() <= static_cast<std::size_t>(i)) {
+      geometry->forbidden_extra.resize(static_cast<std::size_t>(i) + 1, 0.0);
+    }
+    geometry->forbidden_extra[static_cast<std::size_t>(i)] = next;
+    std::vector<GeometryRowSpec> all(static_cast<std::size_t>(points));
+    for (int f = 0; f < points; ++f) all[static_cast<std::size_t>(f)] = {i, f};
+    Merge(&geometry->forbidden_rows, all);
+    changed = true;
+  }
+  return changed;
+}
+
 // A stop requested now (cancel flag or deadline): recorded in the outcome as Ipopt would.
 bool Stopped(const IpoptRunOptions& opt, SmoothingOutcome* out) {
   if (!RequestedStop(opt, &out->cancelled, &out->time_limit)) return false;
@@ -267,6 +310,9 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
       }
       changed = true;
     }
+    if (!report.forbidden_path.empty() && RepairForbidden(problem, report, &geometry)) {
+      changed = true;
+    }
     if (!report.violations.empty() && !changed) {
       const Violation& v = report.violations.front();
       changed = cold = geometry.rover_planes_at &&
@@ -298,22 +344,21 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   if (!out.violations.empty()) {
     const Violation& v = out.violations.front();
     out.smoothed.solver.message =
-        history + "smoothed trajectory fails validation: " + v.constraint + " (" + v.detail + ", " +
-        std::to_string(v.value) + " vs " + std::to_string(v.limit) + ")";
+        history + "smoothed trajectory fails validation: " + ViolationPhrase(v);
     const double penalty = nlp->Penalty(x.data());
     if (v.constraint == "tcp_tolerance" && penalty > 0.0) {
       // Converged with slack left in the elastic rows: no trajectory of this class (one cubic
       // per interval and joint) near the seed keeps the TCP within the tolerance.
       out.smoothed.solver.message +=
-          "; the elastic TCP-tolerance rows kept slack (penalty " + std::to_string(penalty) +
+          "; the elastic TCP-tolerance rows kept slack (penalty " + Number(penalty) +
           "): Ipopt found no spline trajectory near the seed within the tolerance";
     }
     return;
   }
   if (out.smoothed.cost_continuous.total > out.seed_cost.total * (1.0 + 1e-12) + 1e-15) {
     out.smoothed.solver.message = history + "smoothed trajectory costs more than the DDP seed (" +
-                                  std::to_string(out.smoothed.cost_continuous.total) + " > " +
-                                  std::to_string(out.seed_cost.total) + ")";
+                                  Number(out.smoothed.cost_continuous.total) + " > " +
+                                  Number(out.seed_cost.total) + ")";
     // A second start can find a cheaper local optimum; not after the shadow fallback, whose
     // fixed end, not the barrier path, is what costs (measured on analog1_paper with `arc`).
     out.lost_to_seed = !geometry.fix_last;

@@ -130,6 +130,14 @@ struct SmoothingGeometry {
   [[nodiscard]] double TcpScale(int interval) const {
     return interval < static_cast<int>(tcp_scale.size()) ? tcp_scale[interval] : 1.0;
   }
+  /// Per interval i (index i; empty or missing: 0): extra clearance of the interval's forbidden
+  /// rows, m, on top of ForbiddenClearance. Above 0 where a solve's exact base path entered a
+  /// forbidden area between the rows' samples (an arc bulging into an edge, a segment cutting a
+  /// corner): the forbidden repair round of SmoothTrajectory.
+  std::vector<double> forbidden_extra;
+  [[nodiscard]] double ForbiddenExtra(int interval) const {
+    return interval < static_cast<int>(forbidden_extra.size()) ? forbidden_extra[interval] : 0.0;
+  }
 };
 
 /// What a constraint row stands for, independent of its position: linear rows by kind and
@@ -229,6 +237,7 @@ class SmoothingNlp {
   void BuildBlocks();
   void BuildGeometryBlocks();
   void ResizeGeometryScratch();
+  /// Blocks of geometry rows ≥ lo (+ the interval's ForbiddenExtra for kForbidden).
   void AddGeometryRows(RowKind kind, const std::vector<GeometryRowSpec>& rows, double lo);
   /// Appends a block of `rows` rows on interval `interval`'s variables (or only its 6 base
   /// variables) with bounds [lo, hi]; returns its index.

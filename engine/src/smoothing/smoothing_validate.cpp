@@ -231,7 +231,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
     if (geometry.forbidden != nullptr) {
       const BasePath path{{z[0], z[1], z[2]}, {z[3], z[4], z[5]}, motion};
       if (geometry.forbidden->PathForbidden(path, ps.footprint, robot.envelope)) {
-        out.Add("forbidden_area", wps[i].t, 0.0, 0.0, iv);
+        out.Add("forbidden_area", wps[i].t, 0.0, 0.0, iv + ": the base path enters an area");
+        report.forbidden_path.push_back(i);
       }
     }
   }

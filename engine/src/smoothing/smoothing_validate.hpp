@@ -32,6 +32,8 @@ struct ValidationReport {
   /// the validation's TCP samples divided by tcp_tolerance, for the intervals where it exceeds
   /// the tolerance.
   std::vector<double> tcp_excess;
+  /// The intervals whose exact base path enters a forbidden area (sorted).
+  std::vector<int> forbidden_path;
 };
 
 /// TCP samples per interval of the validation: this many times the NLP's (its rows hold the
