@@ -84,6 +84,16 @@ owb_add_test(check_cli_test LABELS scenario SOURCES check/check_cli_test.cpp)
 target_compile_definitions(check_cli_test PRIVATE OWB_OPTIWB="$<TARGET_FILE:optiwb>")
 add_dependencies(check_cli_test optiwb)
 
+# The second opinion of tools/sweep/independent_check.py (robot.md's kinematics and limits,
+# no optiwb code) on two plans, and on copies with planted faults.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME independent_check
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check/independent_check_test.py
+            $<TARGET_FILE:optiwb> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(independent_check PROPERTIES LABELS scenario)
+endif()
+
 add_subdirectory(capi)
 add_subdirectory(viz)
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plans random small scenarios and runs `optiwb check` on every result.
 
-Usage: tools/sweep/random_sweep.py OPTIWB COUNT [SEED] [WORKDIR]
+Usage: tools/sweep/random_sweep.py [--wide] OPTIWB COUNT [SEED] [WORKDIR]
   OPTIWB   the optiwb binary (e.g. build/release/tools/cli/optiwb)
   COUNT    how many scenarios
   SEED     first seed (default 1); scenario i uses seed SEED + i, so a line can be re-run alone
@@ -14,8 +14,16 @@ cylinder, capsule, mesh from vertices), a forbidden polygon or an inline occupan
 and a target sometimes, and random planner options (base motion, reverse, footprint, base
 acceleration, sigma, rest-to-rest, output rate). One line per scenario: the status, the
 verdict written in the result and `optiwb check`'s exit code. A line is flagged `MISMATCH`
-when the two disagree, `UNCHECKED-SOLVED` when an `optimal` plan fails the check, `CRASH` on an
-internal error (exit 3) or a signal; the script exits 1 if any line is flagged.
+when the two disagree, `UNCHECKED-SOLVED` when an `optimal` plan fails the check, `INDEPENDENT`
+when independent_check.py (kinematics and limits from robot.md alone, no optiwb code) finds a
+problem, `CRASH` on an internal error (exit 3) or a signal; the script exits 1 if any line is
+flagged.
+
+--wide varies what the plain sweep keeps at its defaults, on top of the same scenario (so a
+seed's task is the same with and without it): up to 12 waypoints, a goal base pose, robot
+overrides (base speed and turn rate, joint velocity limits), collision and joint-limit margins,
+`shadow_ignore_tool`, the rolling tolerance, the lattice steps, the default base region, the
+smoothing's samples per interval and TCP tolerance, and one constraint switched off.
 """
 import json
 import math
@@ -24,6 +32,8 @@ import random
 import subprocess
 import sys
 import tempfile
+
+import independent_check
 
 DOWN = [0.0, 0.0, 1.0, 0.0]
 
@@ -166,19 +176,73 @@ def make(seed):
     return doc
 
 
+def widen(doc, seed):
+    """The --wide variations of `doc` (see the module's docstring), from their own generator."""
+    rnd = random.Random(seed * 7919 + 1)
+    planner = doc["planner"]
+    wps = doc["task"]["waypoints"]
+    if rnd.random() < 0.3 and len(wps) >= 2:
+        # Longer task: the same motion continued (positions extrapolated, the last orientation).
+        n_more = rnd.randint(2, 5)
+        a, b = wps[-2], wps[-1]
+        dt = b["t"] - a["t"]
+        for k in range(1, n_more + 1):
+            wps.append({"t": round(b["t"] + k * dt, 9),
+                        "p": [round(b["p"][j] + k * (b["p"][j] - a["p"][j]), 9) for j in range(3)],
+                        "quat_wxyz": b["quat_wxyz"], "q3": b.get("q3", 0.0)})
+        planner["lattice"].pop("region", None)  # the default region covers the longer task
+    if rnd.random() < 0.25:
+        # The goal: the rover pose under the last waypoint that the task's offset implies, roughly.
+        last = wps[-1]["p"]
+        h = rnd.uniform(-math.pi, math.pi)
+        doc["task"]["goal_base"] = [round(last[0] - 0.8 * math.cos(h), 3),
+                                    round(last[1] - 0.8 * math.sin(h), 3), round(h, 6)]
+    overrides = {}
+    if rnd.random() < 0.2:
+        overrides["base"] = {"v_max": rnd.choice([0.15, 0.2, 0.5]),
+                             "omega_max": rnd.choice([0.3, 0.45, 1.0])}
+    if overrides:
+        doc.setdefault("robot", {"model": "analog1_iiwa14"})["overrides"] = overrides
+    if rnd.random() < 0.2:
+        planner["collision_margin"] = rnd.choice([0.0, 0.05, 0.1])
+    if rnd.random() < 0.2:
+        planner["joint_limit_margin"] = rnd.choice([0.05, 0.2])
+    if rnd.random() < 0.2:
+        planner["shadow_ignore_tool"] = True
+    if rnd.random() < 0.2:
+        planner["rolling_tolerance"] = rnd.choice([0.02, 0.03, 0.08])
+    if rnd.random() < 0.2:
+        planner["lattice"]["xy_step"] = rnd.choice([0.05, 0.15, 0.2])
+        planner["lattice"]["heading_step"] = rnd.choice([0.1, 0.25, 0.4])
+    if rnd.random() < 0.2:
+        planner["lattice"].pop("region", None)
+    smoothing = planner.setdefault("smoothing", {})
+    if rnd.random() < 0.2:
+        smoothing["samples_per_interval"] = rnd.choice([10, 16, 24])
+    if rnd.random() < 0.2:
+        smoothing["tcp_tolerance"] = rnd.choice([0.005, 0.01, 0.05])
+    if rnd.random() < 0.15:
+        off = rnd.choice(["joint_limits", "velocity", "acceleration", "base_limits", "rolling",
+                          "self_collision", "environment_collision", "forbidden_areas", "shadow"])
+        planner["constraints"] = {off: False}
+    return doc
+
+
 def main():
-    if len(sys.argv) < 3:
+    args = [a for a in sys.argv[1:] if a != '--wide']
+    wide = len(args) != len(sys.argv) - 1
+    if len(args) < 2:
         print(__doc__)
         return 2
-    optiwb, count = sys.argv[1], int(sys.argv[2])
-    seed0 = int(sys.argv[3]) if len(sys.argv) > 3 else 1
-    work = sys.argv[4] if len(sys.argv) > 4 else tempfile.mkdtemp(prefix='owb_random_')
+    optiwb, count = args[0], int(args[1])
+    seed0 = int(args[2]) if len(args) > 2 else 1
+    work = args[3] if len(args) > 3 else tempfile.mkdtemp(prefix='owb_random_')
     os.makedirs(work, exist_ok=True)
     flagged = 0
     tally = {}
     for i in range(count):
         seed = seed0 + i
-        doc = make(seed)
+        doc = widen(make(seed), seed) if wide else make(seed)
         name = os.path.join(work, f'random_{seed}')
         with open(name + '.json', 'w') as f:
             json.dump(doc, f, indent=1)
@@ -202,6 +266,9 @@ def main():
                     flags.append('MISMATCH')
                 if status == 'optimal' and check_rc != 0:
                     flags.append('UNCHECKED-SOLVED')
+                second = independent_check.check(doc, res)
+                if second:
+                    flags.append(f'INDEPENDENT ({len(second)}: {second[0]})')
         tally[status] = tally.get(status, 0) + 1
         line = (f'seed {seed:5d}  exit {plan.returncode}  {status:11s} verdict {verdict:5s} '
                 f'check {check_rc}  {" ".join(flags)}')
