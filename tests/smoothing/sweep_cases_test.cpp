@@ -204,6 +204,29 @@ TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
   EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
 }
 
+// Random sweep --wide seed 1116: the task's TCP moves at 0.17 m/s from t_0 (a linear path between
+// waypoints, no time law), while rest_to_rest holds the arm still at t_0 and the DDP's base
+// translates only in interval 1. The TCP misses its tolerance there (0.0202 vs 0.02 m) and the
+// plan is ddp_only; the message says why and what frees the ends, and with them free it smooths.
+TEST(RestToRest, TcpMissingItsToleranceOnTheFirstIntervalSaysWhy) {
+  Problem p;
+  const DdpOutcome ddp = LoadSweepCase("rest_to_rest_tcp_start.json", &p);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
+  ASSERT_TRUE(p.planner.smoothing.rest_to_rest);
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_FALSE(out.success);
+  const std::string& m = out.smoothed.solver.message;
+  EXPECT_NE(m.find("tcp_tolerance (interval 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("rest_to_rest holds the arm still at the start while the task's TCP moves at "
+                   "0.1697186 m/s over interval 1 (rest_to_rest false frees the ends)"),
+            std::string::npos)
+      << m;
+  p.planner.smoothing.rest_to_rest = false;
+  const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
+  if (free_ends.success) test::ExpectCheckerPasses(p, free_ends.smoothed.trajectory);
+}
+
 // Random sweep --wide seed 1021: `arc`, rectangle footprint, a polygon beside the path. The
 // forbidden rows hold the clearance at their samples, but the optimum's arc on interval 1
 // bulged into the polygon between two of them, the validation's exact path test rejected it

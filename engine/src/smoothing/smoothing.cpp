@@ -176,6 +176,33 @@ std::string ViolationPhrase(const Violation& v) {
   return v.constraint + " (" + v.detail + ", " + Number(v.value) + " vs " + Number(v.limit) + ")";
 }
 
+// Why the TCP can miss its tolerance on the first or last interval: the arm starts (ends) at
+// rest while the task's TCP moves at full speed there (the task path is linear in t between
+// waypoints), and the base alone may not follow it (random sweep --wide: 5 of 17 ddp_only plans
+// of seeds 1104-1203, 3 of them optimal with free ends). "" when neither end interval failed.
+std::string RestToRestTcpHint(const Problem& problem, const ValidationReport& report) {
+  const auto& wps = problem.task.waypoints;
+  const int n = static_cast<int>(wps.size());
+  if (!problem.planner.smoothing.rest_to_rest) return "";
+  const auto failed = [&](int i) {
+    return i < static_cast<int>(report.tcp_excess.size()) && report.tcp_excess[i] > 0.0;
+  };
+  const auto speed = [&](int i) {
+    return (wps[i].p - wps[i - 1].p).norm() / (wps[i].t - wps[i - 1].t);
+  };
+  std::string hint;
+  if (failed(1)) {
+    hint = "; rest_to_rest holds the arm still at the start while the task's TCP moves at " +
+           Number(speed(1)) + " m/s over interval 1";
+  } else if (failed(n - 1)) {
+    hint = "; rest_to_rest holds the arm still at the end while the task's TCP moves at " +
+           Number(speed(n - 1)) + " m/s over interval " + std::to_string(n - 1);
+  } else {
+    return "";
+  }
+  return hint + " (rest_to_rest false frees the ends)";
+}
+
 // The forbidden repair round: the rows hold the clearance at their samples, but the exact base
 // path can enter an area between them (an arc bulging into an edge by ~κΔs²/8, a segment
 // cutting a corner). Each such interval gets rows for every footprint point and its rows'
@@ -352,6 +379,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
       out.smoothed.solver.message +=
           "; the elastic TCP-tolerance rows kept slack (penalty " + Number(penalty) +
           "): Ipopt found no spline trajectory near the seed within the tolerance";
+      out.smoothed.solver.message += RestToRestTcpHint(problem, report);
     }
     return;
   }
