@@ -204,6 +204,18 @@ TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
   EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
 }
 
+// Random sweep --wide seed 1067: three waypoints, `arc`, a cost of 0.009. The default L-BFGS
+// (initial matrix sᵀy/sᵀs) takes steps of norm up to 280 from iteration 38 on and wanders until
+// the cap; the Newton start's restoration phase stalls. L-BFGS with the initial matrix scaled
+// by yᵀy/sᵀy converges in 58 iterations to a validated plan cheaper than the seed.
+TEST(NewtonStart, ThenAScaledLimitedMemoryStartWhenItFailsToo) {
+  const SmoothingOutcome out = SmoothSweepCase("lbfgs_scaled_restart.json");
+  EXPECT_NE(out.smoothed.solver.message.find(
+                "solved by the limited-memory restart with the initial matrix scaled by"),
+            std::string::npos)
+      << out.smoothed.solver.message;
+}
+
 // Random sweep --wide seed 1116: the task's TCP moves at 0.17 m/s from t_0 (a linear path between
 // waypoints, no time law), while rest_to_rest holds the arm still at t_0 and the DDP's base
 // translates only in interval 1. The TCP misses its tolerance there (0.0202 vs 0.02 m) and the

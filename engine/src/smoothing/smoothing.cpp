@@ -518,22 +518,36 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // the seed in most such cases (docs/smoothing.md, "Newton start"). Its iterations are
   // capped by NewtonStartIterations (about 10 s of finite-difference Hessians here whatever
   // the size), and the caller's time limit applies.
+  //
+  // When that fails too, L-BFGS once more from the seed with its initial matrix scaled by
+  // yᵀy/sᵀy (IpoptRunOptions::lbfgs_scalar2). On small tasks the default scaling sᵀy/sᵀs,
+  // which follows the tiny cost's curvature, lets L-BFGS take steps of norm 10–100 that throw
+  // the TCP far off the task and wander until the cap; the larger scale keeps the steps
+  // short. Random sweep --wide: 9 of the 11 plans where both the default and the Newton start
+  // failed converge so (docs/smoothing.md, "Newton start"). Last, so that every plan the other
+  // starts solve keeps their result; not the default: on analog1_paper it takes 351
+  // iterations to a worse optimum (2.154 against 1.686).
   const std::string first_status = out.smoothed.solver.status;
-  if (!out.success && !out.cancelled && !out.time_limit &&
-      opt.hessian == SmoothingHessian::kLimitedMemory &&
+  const int first_iterations = out.stats.iterations;
+  const auto restart = [&](const IpoptRunOptions& o, const char* name) {
+    if (out.success || out.cancelled || out.time_limit) return;
+    const std::string before = "the limited-memory start ended " + first_status + " after " +
+                               std::to_string(first_iterations) + " iterations";
+    if (AnotherStart(problem, seed, controls, o, geometry, seed_x,
+                     std::string("; a ") + name + " did not succeed either: ", &out)) {
+      out.smoothed.solver.message = before + "; solved by the " + name;
+    }
+  };
+  if (!out.success && opt.hessian == SmoothingHessian::kLimitedMemory &&
       (first_status == "Maximum_Iterations_Exceeded" ||
        first_status == "Infeasible_Problem_Detected")) {
     IpoptRunOptions opt_n = opt;
     opt_n.hessian = SmoothingHessian::kFiniteDifference;
     opt_n.max_iter = NewtonStartIterations(opt.max_iter, n);
-    const std::string before = "the limited-memory start ended " + first_status + " after " +
-                               std::to_string(out.smoothed.solver.iterations) + " iterations";
-    if (AnotherStart(
-            problem, seed, controls, opt_n, geometry, seed_x,
-            "; a Newton start (finite-difference Hessian) did not succeed either: ", &out)) {
-      out.smoothed.solver.message =
-          before + "; solved by the Newton start (finite-difference Hessian)";
-    }
+    restart(opt_n, "Newton start (finite-difference Hessian)");
+    IpoptRunOptions opt_s = opt;
+    opt_s.lbfgs_scalar2 = true;
+    restart(opt_s, "limited-memory restart with the initial matrix scaled by yᵀy/sᵀy");
   }
   return finish();
 }

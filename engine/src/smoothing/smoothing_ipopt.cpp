@@ -294,6 +294,7 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     // Sherman–Morrison update (two back-solves per stored pair every iteration): analog1_paper
     // 0.81× the smoothing time, the same iterations and cost (docs/smoothing.md, 2026-12-19).
     o.SetStringValue("limited_memory_aug_solver", "extended");
+    if (options.lbfgs_scalar2) o.SetStringValue("limited_memory_initialization", "scalar2");
     if (options.warm != nullptr) {
       // Start on the previous solve's barrier path: keep the point and its multipliers where
       // they are instead of pushing them into the interior.

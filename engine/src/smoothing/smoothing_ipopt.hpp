@@ -38,6 +38,11 @@ struct IpoptRunOptions {
   /// Ipopt's monotone (Fiacco–McCormick) barrier update instead of the adaptive one: the
   /// stage's second start when the first converged to a point costlier than the seed.
   bool monotone_mu = false;
+  /// L-BFGS's initial matrix σI with σ = yᵀy/sᵀy (Ipopt's `limited_memory_initialization
+  /// scalar2`) instead of sᵀy/sᵀs (`scalar1`, the default): σ is never smaller, so the first
+  /// steps after each update are shorter. The stage's restart when the default L-BFGS solve
+  /// did not converge (docs/smoothing.md, "Restarts").
+  bool lbfgs_scalar2 = false;
 };
 
 /// The stop requested now, if any (the cancel flag first, then the deadline): sets *cancelled
