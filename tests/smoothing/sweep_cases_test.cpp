@@ -216,6 +216,16 @@ TEST(NewtonStart, ThenAScaledLimitedMemoryStartWhenItFailsToo) {
       << out.smoothed.solver.message;
 }
 
+// Random sweep --wide seed 1288: the default L-BFGS start ends Restoration_Failed (Ipopt's own),
+// which gets no Newton start; the scaled restart converges in 157 iterations.
+TEST(NewtonStart, ARestorationFailureGetsTheScaledRestart) {
+  const SmoothingOutcome out = SmoothSweepCase("restoration_failed_restart.json");
+  const std::string& m = out.smoothed.solver.message;
+  EXPECT_NE(m.find("the limited-memory start ended Restoration_Failed"), std::string::npos) << m;
+  EXPECT_NE(m.find("solved by the limited-memory restart"), std::string::npos) << m;
+  EXPECT_EQ(m.find("Newton"), std::string::npos) << m;
+}
+
 // Random sweep --wide seed 1116: the task's TCP moves at 0.17 m/s from t_0 (a linear path between
 // waypoints, no time law), while rest_to_rest holds the arm still at t_0 and the DDP's base
 // translates only in interval 1. The TCP misses its tolerance there (0.0202 vs 0.02 m) and the

@@ -272,6 +272,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
                ", re-solved with the seed's last configuration fixed; ";
     geometry.rover_planes_at.reset();
     geometry.fix_last = true;
+    out.shadow_fallback = true;
     restart_cold = true;
     return true;
   };
@@ -320,6 +321,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
         history += "round " + std::to_string(round) + " " + shades +
                    ", re-solved with shadow planes for the rover at the seed's last pose; ";
         geometry.rover_planes_at = seed_end;
+        out.shadow_fallback = true;
         changed = cold = true;
       } else {
         changed = cold = fix_end(round, shades);
@@ -519,10 +521,11 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // capped by NewtonStartIterations (about 10 s of finite-difference Hessians here whatever
   // the size), and the caller's time limit applies.
   //
-  // When that fails too, L-BFGS once more from the seed with its initial matrix scaled by
-  // yᵀy/sᵀy (IpoptRunOptions::lbfgs_scalar2). On small tasks the default scaling sᵀy/sᵀs,
-  // which follows the tiny cost's curvature, lets L-BFGS take steps of norm 10–100 that throw
-  // the TCP far off the task and wander until the cap; the larger scale keeps the steps
+  // When that fails too, or when the first start ended in a restoration failure (Ipopt's, or
+  // our stall test) outside the shadow fallback, L-BFGS once more from the seed with its initial
+  // matrix scaled by yᵀy/sᵀy (IpoptRunOptions::lbfgs_scalar2). On small tasks the default scaling
+  // sᵀy/sᵀs, which follows the tiny cost's curvature, lets L-BFGS take steps of norm 10–100 that
+  // throw the TCP far off the task and wander until the cap; the larger scale keeps the steps
   // short. Random sweep --wide: 9 of the 11 plans where both the default and the Newton start
   // failed converge so (docs/smoothing.md, "Newton start"). Last, so that every plan the other
   // starts solve keeps their result; not the default: on analog1_paper it takes 351
@@ -538,13 +541,21 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
       out.smoothed.solver.message = before + "; solved by the " + name;
     }
   };
-  if (!out.success && opt.hessian == SmoothingHessian::kLimitedMemory &&
-      (first_status == "Maximum_Iterations_Exceeded" ||
-       first_status == "Infeasible_Problem_Detected")) {
-    IpoptRunOptions opt_n = opt;
-    opt_n.hessian = SmoothingHessian::kFiniteDifference;
-    opt_n.max_iter = NewtonStartIterations(opt.max_iter, n);
-    restart(opt_n, "Newton start (finite-difference Hessian)");
+  const bool stuck = first_status == "Maximum_Iterations_Exceeded" ||
+                     first_status == "Infeasible_Problem_Detected";
+  // Restoration failures get the scaled restart alone (the Newton start stalled too, at 3× the
+  // time, session 10), and not after the shadow fallback, whose fixed planes or end, not the
+  // step lengths, are what fails (analog1_paper).
+  const bool restoration =
+      (first_status == "Restoration_Failed" || first_status == "Restoration_Stalled") &&
+      !out.shadow_fallback;
+  if (!out.success && opt.hessian == SmoothingHessian::kLimitedMemory && (stuck || restoration)) {
+    if (stuck) {
+      IpoptRunOptions opt_n = opt;
+      opt_n.hessian = SmoothingHessian::kFiniteDifference;
+      opt_n.max_iter = NewtonStartIterations(opt.max_iter, n);
+      restart(opt_n, "Newton start (finite-difference Hessian)");
+    }
     IpoptRunOptions opt_s = opt;
     opt_s.lbfgs_scalar2 = true;
     restart(opt_s, "limited-memory restart with the initial matrix scaled by yᵀy/sᵀy");

@@ -56,6 +56,8 @@ struct SmoothingOutcome {
   /// Converged and validated, but costlier than the seed, without the shadow fallback (then a
   /// second start is tried).
   bool lost_to_seed = false;
+  /// A rover body shaded the target and the shadow fallback ran (rover planes, fixed end).
+  bool shadow_fallback = false;
   SmoothingStats stats;
 };
 

@@ -175,6 +175,10 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     }
     resto_best_ = std::min(resto_best_, inf_pr);
     if (iter - resto_best_iter_ < options_.restoration_stall_iterations) return false;
+    // Not a stall when the violation is already within the tolerance: restoration then works
+    // on the filter's acceptance, not on feasibility (random sweep --wide seed 1367 was stopped
+    // at 3.5e-11).
+    if (resto_best_ <= options_.constr_viol_tol) return false;
     run_->restoration_stalled = true;
     run_->restoration_violation = resto_best_;
     return true;
