@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """tools/sweep/independent_check.py on real plans, and on copies broken on purpose.
 
-Usage: independent_check_test.py OPTIWB SOURCE_DIR. Plans two shipped scenarios with the CLI;
+Usage: independent_check_test.py OPTIWB SOURCE_DIR. Plans three shipped scenarios with the CLI
+(analog1_paper for its target: the camera and the visibility cost; it ends ddp_only);
 the second opinion must find nothing in the written results, and must find each fault planted
 in a copy (a joint moved at a waypoint, a cost changed in its ninth digit, a lateral velocity, a
 joint velocity over its limit, a missing sample time). Exit 0 on success.
@@ -28,17 +29,19 @@ def expect(cond, what):
 
 
 work = tempfile.mkdtemp(prefix='owb_indep_')
-for name in ['straight_line', 'rotate_in_place']:
+EXPECTED = {'straight_line': 'optimal', 'rotate_in_place': 'optimal', 'analog1_paper': 'ddp_only'}
+for name in ['straight_line', 'rotate_in_place', 'analog1_paper']:
     scenario_file = os.path.join(SOURCE, 'scenarios', name, 'scenario.json')
     out = os.path.join(work, name + '.result.json')
     plan = subprocess.run([OPTIWB, 'plan', scenario_file, '-o', out, '--threads', '1'],
                           capture_output=True, text=True, check=False)
-    expect(plan.returncode == 0, f'{name}: optiwb plan exit {plan.returncode} {plan.stderr[-300:]}')
+    expect(plan.returncode in (0, 4), f'{name}: optiwb plan exit {plan.returncode} '
+           f'{plan.stderr[-300:]}')
     if not os.path.exists(out):
         continue
     scenario = json.load(open(scenario_file))
     result = json.load(open(out))
-    expect(result['status'] == 'optimal', f'{name}: status {result["status"]}')
+    expect(result['status'] == EXPECTED[name], f'{name}: status {result["status"]}')
     found = independent_check.check(scenario, result)
     expect(not found, f'{name}: the written plan: {found[:3]}')
 
@@ -70,6 +73,8 @@ for name in ['straight_line', 'rotate_in_place']:
 
     broken(move_joint, 'a joint moved at a waypoint')
     broken(change_cost, 'a cost changed by 1e-8')
+    if result['status'] != 'optimal':
+        continue  # the smoothed samples are checked for optimal plans only
     broken(lateral, 'a lateral velocity of 1e-4 m/s')
     broken(too_fast, 'a1 over its velocity limit')
     broken(drop_sample, 'a missing sample time')

@@ -464,7 +464,8 @@ namespace {
 // Random sweep --wide seed 1133: the chassis (a box, so FCL's libccd EPA) deep inside a box
 // obstacle at an Ipopt iterate of the smoothing; EPA threw "Cannot compute face normal for a
 // degenerate (zero-area) triangle" and the plan ended with an internal error. The pose is the
-// one FCL printed (its transforms to 19 digits).
+// one FCL printed (its transforms to 19 digits). The pair now gets the exact separating-axis
+// depth, with a unit normal and witness points that follow the convention.
 TEST(CollisionModel, BoxBoxPenetrationThatDefeatsEpaStillGivesADepth) {
   const RobotModel robot = MakeAnalog1Iiwa14();
   Environment env;
@@ -519,7 +520,10 @@ TEST(CollisionModel, BoxBoxPenetrationThatDefeatsEpaStillGivesADepth) {
     depth = std::min(depth, ra + rb - std::abs(n.dot(X_WO.translation() - ca)));
   }
   ASSERT_GT(depth, 0.0);
-  EXPECT_NEAR(d[chassis].distance, -depth, 1e-6);
+  EXPECT_NEAR(d[chassis].distance, -depth, 1e-12);
+  EXPECT_NEAR(d[chassis].normal_W.norm(), 1.0, 1e-12);
+  // The normal points from the chassis toward the obstacle.
+  EXPECT_GT(d[chassis].normal_W.dot(X_WO.translation() - ca), 0.0);
 }
 
 }  // namespace

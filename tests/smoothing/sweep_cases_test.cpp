@@ -210,10 +210,13 @@ TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
 // by yᵀy/sᵀy converges in 58 iterations to a validated plan cheaper than the seed.
 TEST(NewtonStart, ThenAScaledLimitedMemoryStartWhenItFailsToo) {
   const SmoothingOutcome out = SmoothSweepCase("lbfgs_scaled_restart.json");
-  EXPECT_NE(out.smoothed.solver.message.find(
-                "solved by the limited-memory restart with the initial matrix scaled by"),
+  const std::string& m = out.smoothed.solver.message;
+  EXPECT_NE(m.find("the Newton start (finite-difference Hessian) did not succeed ("),
             std::string::npos)
-      << out.smoothed.solver.message;
+      << m;
+  EXPECT_NE(m.find("solved by the limited-memory restart with the initial matrix scaled by"),
+            std::string::npos)
+      << m;
 }
 
 // Random sweep --wide seed 1288: the default L-BFGS start ends Restoration_Failed (Ipopt's own),
@@ -256,7 +259,7 @@ TEST(RestToRest, TcpMissingItsToleranceOnTheFirstIntervalSaysWhy) {
 // ×3 per round) with rows for every footprint point, warm, until the exact path is clear.
 TEST(ForbiddenRepair, AnArcThatEntersAnAreaBetweenTheSamplesIsRepaired) {
   const SmoothingOutcome out = SmoothSweepCase("forbidden_arc_bulge.json");
-  EXPECT_GE(out.stats.rounds, 2);
+  EXPECT_GE(out.stats.forbidden_repairs, 1);
 }
 
 }  // namespace

@@ -13,7 +13,8 @@ mount, tool and camera, standard library only):
   time), the arm's velocity limits and the base's speed and turn rate from `qd`, pure rolling
   (lateral velocity) and, for `turn_in_place`, never translating and turning at once.
 Limits follow problem.md's rule v <= L (1 + 1e-9) + 1e-12. Constraints switched off in the
-scenario and values overridden by `robot.overrides` are not checked. Prints one line per
+scenario and what `robot.overrides` changes (arm, tool: the TCP and joint checks; camera: the
+costs; base: its limits are read from the override) are not checked against robot.md. Prints one line per
 problem and exits 1 if there is any.
 """
 import json
@@ -116,7 +117,8 @@ def check(scenario, result):
     base_over = overrides.get("base", {})
     v_max = base_over.get("v_max", V_MAX)
     omega_max = base_over.get("omega_max", OMEGA_MAX)
-    arm_overridden = "arm" in overrides or "tool" in overrides or "camera" in overrides
+    arm_overridden = "arm" in overrides or "tool" in overrides
+    camera_overridden = "camera" in overrides
     margin = planner.get("joint_limit_margin", 0.0)
     wps = scenario["task"]["waypoints"]
     env = scenario.get("environment", {})
@@ -149,7 +151,7 @@ def check(scenario, result):
                         problems.append(f"{st}: a{j + 1} = {q[3 + j]:.9f} beyond {lim:.9f} "
                                         f"at t = {ts[k]}")
                         break
-    if "ddp" in stages:
+    if "ddp" in stages and not camera_overridden:
         tr = result["ddp"]["trajectory"]
         ts, qs = tr["t"], tr["q"]
         tv = snv = 0.0
@@ -193,6 +195,7 @@ def check(scenario, result):
             problems.append(f"smoothed: {len(missing)} expected sample times missing "
                             f"(first {missing[0]})")
         model = planner.get("base_motion", "turn_in_place")
+        min_dt = min(wps[i]["t"] - wps[i - 1]["t"] for i in range(1, len(wps)))
         for k in range(len(ts)):
             qd = qds[k] if qds else None
             if qd is None:
@@ -210,9 +213,11 @@ def check(scenario, result):
                 if not meets(abs(qd[2]), omega_max):
                     problems.append(f"smoothed: turn rate {qd[2]:.9f} > {omega_max} at t = {ts[k]}")
             if on["rolling"]:
+                # The stage holds the lateral displacement of each interval within 1e-6 m:
+                # over the shortest interval that is this lateral speed.
                 h = qs[k][2]
                 lateral = -math.sin(h) * qd[0] + math.cos(h) * qd[1]
-                if abs(lateral) > 1e-6:
+                if abs(lateral) > 1e-6 / min_dt + 1e-12:
                     problems.append(f"smoothed: lateral velocity {lateral:.3g} m/s at t = {ts[k]}")
                 if model == "turn_in_place" and speed > 1e-6 and abs(qd[2]) > 1e-6:
                     problems.append(f"smoothed: translating ({speed:.3g} m/s) and turning "

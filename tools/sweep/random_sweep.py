@@ -21,7 +21,7 @@ flagged.
 
 --wide varies what the plain sweep keeps at its defaults, on top of the same scenario (so a
 seed's task is the same with and without it): up to 12 waypoints, a goal base pose, robot
-overrides (base speed and turn rate, joint velocity limits), collision and joint-limit margins,
+overrides (base speed and turn rate), collision and joint-limit margins,
 `shadow_ignore_tool`, the rolling tolerance, the lattice steps, the default base region, the
 smoothing's samples per interval and TCP tolerance, and one constraint switched off.
 """

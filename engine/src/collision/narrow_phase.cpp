@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <utility>
 
 #include "collision/fcl_impl.hpp"
@@ -81,20 +82,59 @@ void MakeFcl(const Shape& s, const CollisionModelImpl& impl, FclShape* f) {
 
 V3 AabbCentre(const Shape& s) { return 0.5 * (s.lo + s.hi); }
 
-// FCL's signed distance with `solver`; false when FCL throws (libccd's EPA rejects some deep
-// penetrations: "Cannot compute face normal for a degenerate (zero-area) triangle"; FCL's own
-// GJK/EPA, GST_INDEP, solved the one found, random sweep --wide seed 1133).
-bool TryFclDistance(const FclShape& fa, const FclShape& fb, fcl::GJKSolverType solver,
-                    fcl::DistanceResultd* result) {
+// FCL's signed distance (libccd: GJK, EPA in penetration); false when FCL throws. libccd's EPA
+// rejects some deep penetrations ("Cannot compute face normal for a degenerate (zero-area)
+// triangle", random sweep --wide seed 1133). FCL's own solver (GST_INDEP) is no retry: for a
+// penetrating pair other than box–box its EPA reports a negative depth that trips an assert
+// compiled into libfcl (an abort, not an exception).
+bool TryFclDistance(const FclShape& fa, const FclShape& fb, fcl::DistanceResultd* result) {
   try {
     fcl::DistanceRequestd request(true, true);
-    request.gjk_solver_type = solver;
-    result->clear();
+    request.gjk_solver_type = fcl::GST_LIBCCD;
     fcl::distance(fa.geom, fa.tf, fb.geom, fb.tf, request, *result);
     return std::isfinite(result->min_distance);
   } catch (const std::exception&) {
     return false;
   }
+}
+
+// Two boxes in contact: the exact penetration depth by the separating axis theorem (the least
+// overlap of the projections over the 15 candidate axes: both boxes' face normals and the
+// cross products of their edges), the normal that axis from a toward b, p_a a's support point
+// along it and p_b = p_a + distance·normal.
+void BoxBoxPenetration(const kern::Box& a, const kern::Box& b, kern::Witness* w) {
+  const V3 d = b.centre - a.centre;
+  double best = std::numeric_limits<double>::infinity();
+  V3 best_n = V3::UnitX();
+  const auto axis = [&](const V3& n) {
+    const double ra = (a.R.transpose() * n).cwiseAbs().dot(a.half);
+    const double rb = (b.R.transpose() * n).cwiseAbs().dot(b.half);
+    const double along = n.dot(d);
+    const double overlap = ra + rb - std::abs(along);
+    if (overlap < best) {
+      best = overlap;
+      best_n = along >= 0.0 ? n : V3(-n);
+    }
+  };
+  for (int i = 0; i < 3; ++i) {
+    axis(a.R.col(i));
+    axis(b.R.col(i));
+    for (int j = 0; j < 3; ++j) {
+      const V3 x = a.R.col(i).cross(b.R.col(j));
+      if (x.norm() > 1e-9) axis(x.normalized());
+    }
+  }
+  const double depth = std::max(best, kLeastDepth);
+  V3 p_a = a.centre;
+  for (int k = 0; k < 3; ++k) {
+    p_a += (best_n.dot(a.R.col(k)) >= 0.0 ? 1.0 : -1.0) * a.half[k] * a.R.col(k);
+  }
+  w->distance = -depth;
+  w->normal = best_n;
+  w->p_a = p_a;
+  w->p_b = p_a - depth * best_n;  // normal = (p_b - p_a) / distance
+  w->s = 0.0;
+  w->t = 0.0;
 }
 
 void FclWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl, kern::Witness* w) {
@@ -103,12 +143,15 @@ void FclWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl, 
   MakeFcl(a, impl, &fa);
   MakeFcl(b, impl, &fb);
   fcl::DistanceResultd result;
-  const bool ok = TryFclDistance(fa, fb, fcl::GST_LIBCCD, &result) ||
-                  TryFclDistance(fa, fb, fcl::GST_INDEP, &result);
-  if (!ok) {
-    // No depth from FCL at all: the shapes are in contact (EPA runs only then), so report a
-    // penetration as deep as the bounding boxes' overlap along its thinnest axis, the normal
-    // between their centres (an estimate for gradients; the verdict "in contact" is exact).
+  if (!TryFclDistance(fa, fb, &result)) {
+    // No depth from FCL: the shapes are in contact (EPA runs only then).
+    if (a.type == ShapeType::kBox && b.type == ShapeType::kBox) {
+      BoxBoxPenetration(a.box, b.box, w);
+      return;
+    }
+    // Otherwise an estimate that only steers Ipopt (the verdict "in contact" is exact): the
+    // bounding boxes' overlap along its thinnest axis as the depth, the normal between their
+    // centres.
     const V3 overlap = a.hi.cwiseMin(b.hi) - a.lo.cwiseMax(b.lo);
     const V3 c = AabbCentre(b) - AabbCentre(a);
     w->distance = -std::max(overlap.cwiseMax(0.0).minCoeff(), kLeastDepth);
@@ -117,6 +160,9 @@ void FclWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl, 
     w->p_b = w->p_a + w->distance * w->normal;  // the convention normal = (p_b - p_a) / distance
     w->s = 0.0;
     w->t = 0.0;
+    if (a.type == ShapeType::kCapsule) {
+      kern::PointSegmentDistance(w->p_a, a.cap.p0, a.cap.p1, &w->s);
+    }
     return;
   }
   w->distance = result.min_distance;

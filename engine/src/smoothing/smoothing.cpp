@@ -190,11 +190,16 @@ std::string RestToRestTcpHint(const Problem& problem, const ValidationReport& re
   const auto speed = [&](int i) {
     return (wps[i].p - wps[i - 1].p).norm() / (wps[i].t - wps[i - 1].t);
   };
+  // Only where the task moves more than the tolerance over the interval: a TCP that barely
+  // moves there cannot lag behind it by that much.
+  const double tol = problem.planner.smoothing.tcp_tolerance;
+  const auto moves = [&](int i) { return speed(i) * (wps[i].t - wps[i - 1].t) > tol; };
   std::string hint;
-  if (failed(1)) {
-    hint = "; rest_to_rest holds the arm still at the start while the task's TCP moves at " +
+  if (failed(1) && moves(1)) {
+    hint = std::string("; rest_to_rest holds the arm still at the ") +
+           (n == 2 ? "start and the end" : "start") + " while the task's TCP moves at " +
            Number(speed(1)) + " m/s over interval 1";
-  } else if (failed(n - 1)) {
+  } else if (failed(n - 1) && moves(n - 1)) {
     hint = "; rest_to_rest holds the arm still at the end while the task's TCP moves at " +
            Number(speed(n - 1)) + " m/s over interval " + std::to_string(n - 1);
   } else {
@@ -206,12 +211,12 @@ std::string RestToRestTcpHint(const Problem& problem, const ValidationReport& re
 // The forbidden repair round: the rows hold the clearance at their samples, but the exact base
 // path can enter an area between them (an arc bulging into an edge by ~κΔs²/8, a segment
 // cutting a corner). Each such interval gets rows for every footprint point and its rows'
-// clearance raised (kForbiddenRepairStep, then ×3 per round, up to kForbiddenRepairMax);
-// false when no interval can be raised further.
-bool RepairForbidden(const Problem& problem, const ValidationReport& report,
-                     SmoothingGeometry* geometry) {
+// clearance raised (kForbiddenRepairStep, then ×3 per round, never beyond kForbiddenRepairMax;
+// within kMaxRounds that is at most 8.1 mm). Returns how many intervals were raised.
+int RepairForbidden(const Problem& problem, const ValidationReport& report,
+                    SmoothingGeometry* geometry) {
   const int points = static_cast<int>(FootprintPoints(problem).size());
-  bool changed = false;
+  int changed = 0;
   for (const int i : report.forbidden_path) {
     const double extra = geometry->ForbiddenExtra(i);
     const double next = std::max(kForbiddenRepairStep, 3.0 * extra);
@@ -223,7 +228,7 @@ bool RepairForbidden(const Problem& problem, const ValidationReport& report,
     std::vector<GeometryRowSpec> all(static_cast<std::size_t>(points));
     for (int f = 0; f < points; ++f) all[static_cast<std::size_t>(f)] = {i, f};
     Merge(&geometry->forbidden_rows, all);
-    changed = true;
+    ++changed;
   }
   return changed;
 }
@@ -314,7 +319,7 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
       // The arm bodies have exact shadow rows, so a rover body shades the target.
       const std::string phrase = ShadowPhrase(report);
       const std::string shades = "shades the target (" + (phrase.empty() ? "" : phrase + ", ") +
-                                 "cost " + std::to_string(nlp->CostParts(x.data()).total) + ")";
+                                 "cost " + Number(nlp->CostParts(x.data()).total) + ")";
       if (round + 1 >= kMaxRounds) {
         history += "round " + std::to_string(round) + " " + shades + ", no solve round left; ";
       } else if (rover_planes && !geometry.rover_planes_at) {
@@ -339,8 +344,10 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
       }
       changed = true;
     }
-    if (!report.forbidden_path.empty() && RepairForbidden(problem, report, &geometry)) {
-      changed = true;
+    if (!report.forbidden_path.empty()) {
+      const int raised = RepairForbidden(problem, report, &geometry);
+      out.stats.forbidden_repairs += raised;
+      changed = changed || raised > 0;
     }
     if (!report.violations.empty() && !changed) {
       const Violation& v = report.violations.front();
@@ -532,14 +539,22 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // iterations to a worse optimum (2.154 against 1.686).
   const std::string first_status = out.smoothed.solver.status;
   const int first_iterations = out.stats.iterations;
+  // The message of a rescued plan names the first start and every restart before the one that
+  // solved it, with the iterations of each (solver.iterations counts them all).
+  std::string before = "the limited-memory start ended " + first_status + " after " +
+                       std::to_string(first_iterations) + " iterations";
   const auto restart = [&](const IpoptRunOptions& o, const char* name) {
     if (out.success || out.cancelled || out.time_limit) return;
-    const std::string before = "the limited-memory start ended " + first_status + " after " +
-                               std::to_string(first_iterations) + " iterations";
+    const int iterations_before = out.stats.iterations;
     if (AnotherStart(problem, seed, controls, o, geometry, seed_x,
                      std::string("; a ") + name + " did not succeed either: ", &out)) {
-      out.smoothed.solver.message = before + "; solved by the " + name;
+      out.smoothed.solver.message = before + "; solved by the " + name + " (" +
+                                    std::to_string(out.stats.iterations - iterations_before) +
+                                    " iterations)";
+      return;
     }
+    before += std::string("; the ") + name + " did not succeed (" +
+              std::to_string(out.stats.iterations - iterations_before) + " iterations)";
   };
   const bool stuck = first_status == "Maximum_Iterations_Exceeded" ||
                      first_status == "Infeasible_Problem_Detected";

@@ -39,6 +39,9 @@ struct SmoothingStats {
   double time_evaluations_s = 0.0;    ///< s, in f, ∇f, g, ∇g (and the FD Hessian)
   double time_per_iteration_s = 0.0;  ///< s, time_solver_s / iterations
   int evaluations = 0;                ///< calls of f, ∇f, g, ∇g
+  /// Intervals whose forbidden clearance a repair round raised (the exact base path entered an
+  /// area between the rows' samples), counted once per raise.
+  int forbidden_repairs = 0;
   int variables = 0;
   int constraints = 0;
   int jacobian_nonzeros = 0;

@@ -41,7 +41,7 @@ struct IpoptRunOptions {
   /// L-BFGS's initial matrix σI with σ = yᵀy/sᵀy (Ipopt's `limited_memory_initialization
   /// scalar2`) instead of sᵀy/sᵀs (`scalar1`, the default): σ is never smaller, so the first
   /// steps after each update are shorter. The stage's restart when the default L-BFGS solve
-  /// did not converge (docs/smoothing.md, "Restarts").
+  /// did not converge (docs/smoothing.md, "Newton start").
   bool lbfgs_scalar2 = false;
 };
 
