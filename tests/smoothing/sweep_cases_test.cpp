@@ -10,6 +10,7 @@
 //   path entered an area between the rows' samples.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
 #include <string>
 
 #include "check/checker.hpp"
@@ -49,6 +50,23 @@ SmoothingOutcome SmoothSweepCase(const std::string& file) {
   EXPECT_LT(out.smoothed.cost_continuous.total, out.seed_cost.total);
   test::ExpectCheckerPasses(p, out.smoothed.trajectory);
   return out;
+}
+
+// A rest-to-rest sweep case: with rest_to_rest on the stage fails and its message says each of
+// `says`; with rest_to_rest false the same DDP plan smooths and passes the checker.
+void ExpectRestToRestCase(const std::string& file, std::initializer_list<const char*> says) {
+  Problem p;
+  const DdpOutcome ddp = LoadSweepCase(file, &p);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
+  ASSERT_TRUE(p.planner.smoothing.rest_to_rest);
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_FALSE(out.success);
+  const std::string& m = out.smoothed.solver.message;
+  for (const char* s : says) EXPECT_NE(m.find(s), std::string::npos) << s << " in: " << m;
+  p.planner.smoothing.rest_to_rest = false;
+  const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
+  if (free_ends.success) test::ExpectCheckerPasses(p, free_ends.smoothed.trajectory);
 }
 
 // Sweep seed 162: three waypoints, the TCP beside the rover, free ends. L-BFGS reaches a
@@ -189,19 +207,8 @@ TEST(ArcModel, ForwardRowsMeetTheLimitRule) {
 // (at least 1.2× for one interval). The stage keeps the seed (problem.md §6), and the message
 // says why and what frees the ends; with rest_to_rest false the same task smooths.
 TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
-  Problem p;
-  const DdpOutcome ddp = LoadSweepCase("rest_to_rest_costs_more.json", &p);
-  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
-  ASSERT_TRUE(p.planner.smoothing.rest_to_rest);
-  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
-  EXPECT_FALSE(out.success);
-  EXPECT_NE(out.smoothed.solver.message.find("costs more than the DDP seed"), std::string::npos);
-  EXPECT_NE(out.smoothed.solver.message.find("rest_to_rest false frees the ends"),
-            std::string::npos)
-      << out.smoothed.solver.message;
-  p.planner.smoothing.rest_to_rest = false;
-  const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
-  EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
+  ExpectRestToRestCase("rest_to_rest_costs_more.json",
+                       {"costs more than the DDP seed", "rest_to_rest false frees the ends"});
 }
 
 // Random sweep --wide seed 1067: three waypoints, `arc`, a cost of 0.009. The default L-BFGS
@@ -234,22 +241,10 @@ TEST(NewtonStart, ARestorationFailureGetsTheScaledRestart) {
 // translates only in interval 1. The TCP misses its tolerance there (0.0202 vs 0.02 m) and the
 // plan is ddp_only; the message says why and what frees the ends, and with them free it smooths.
 TEST(RestToRest, TcpMissingItsToleranceOnTheFirstIntervalSaysWhy) {
-  Problem p;
-  const DdpOutcome ddp = LoadSweepCase("rest_to_rest_tcp_start.json", &p);
-  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
-  ASSERT_TRUE(p.planner.smoothing.rest_to_rest);
-  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
-  EXPECT_FALSE(out.success);
-  const std::string& m = out.smoothed.solver.message;
-  EXPECT_NE(m.find("tcp_tolerance (interval 1"), std::string::npos) << m;
-  EXPECT_NE(m.find("rest_to_rest holds the arm still at the start while the task's TCP moves at "
-                   "0.1697186 m/s over interval 1 (rest_to_rest false frees the ends)"),
-            std::string::npos)
-      << m;
-  p.planner.smoothing.rest_to_rest = false;
-  const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
-  EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
-  if (free_ends.success) test::ExpectCheckerPasses(p, free_ends.smoothed.trajectory);
+  ExpectRestToRestCase("rest_to_rest_tcp_start.json",
+                       {"tcp_tolerance (interval 1",
+                        "rest_to_rest holds the arm still at the start while the task's TCP moves "
+                        "at 0.1697186 m/s over interval 1 (rest_to_rest false frees the ends)"});
 }
 
 // Random sweep --wide seed 1021: `arc`, rectangle footprint, a polygon beside the path. The
