@@ -82,6 +82,13 @@ void MakeFcl(const Shape& s, const CollisionModelImpl& impl, FclShape* f) {
 
 V3 AabbCentre(const Shape& s) { return 0.5 * (s.lo + s.hi); }
 
+// The unit direction from a's bounding-box centre to b's (x when they coincide): the normal
+// where the witness points give none.
+V3 CentreDirection(const Shape& a, const Shape& b) {
+  const V3 c = AabbCentre(b) - AabbCentre(a);
+  return c.norm() > 1e-12 ? V3(c.normalized()) : V3::UnitX();
+}
+
 // FCL's signed distance (libccd: GJK, EPA in penetration); false when FCL throws. libccd's EPA
 // rejects some deep penetrations ("Cannot compute face normal for a degenerate (zero-area)
 // triangle", random sweep --wide seed 1133). FCL's own solver (GST_INDEP) is no retry: for a
@@ -153,9 +160,8 @@ void FclWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl, 
     // bounding boxes' overlap along its thinnest axis as the depth, the normal between their
     // centres.
     const V3 overlap = a.hi.cwiseMin(b.hi) - a.lo.cwiseMax(b.lo);
-    const V3 c = AabbCentre(b) - AabbCentre(a);
     w->distance = -std::max(overlap.cwiseMax(0.0).minCoeff(), kLeastDepth);
-    w->normal = c.norm() > 1e-12 ? V3(c.normalized()) : V3::UnitX();
+    w->normal = CentreDirection(a, b);
     w->p_a = AabbCentre(a);
     w->p_b = w->p_a + w->distance * w->normal;  // the convention normal = (p_b - p_a) / distance
     w->s = 0.0;
@@ -173,8 +179,7 @@ void FclWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl, 
     w->normal = e / w->distance;
     w->normal.normalize();
   } else {
-    const V3 c = AabbCentre(b) - AabbCentre(a);
-    w->normal = c.norm() > 1e-12 ? V3(c.normalized()) : V3::UnitX();
+    w->normal = CentreDirection(a, b);
   }
   w->s = 0.0;
   w->t = 0.0;

@@ -193,7 +193,7 @@ std::string RestToRestTcpHint(const Problem& problem, const ValidationReport& re
   // Only where the task moves more than the tolerance over the interval: a TCP that barely
   // moves there cannot lag behind it by that much.
   const double tol = problem.planner.smoothing.tcp_tolerance;
-  const auto moves = [&](int i) { return speed(i) * (wps[i].t - wps[i - 1].t) > tol; };
+  const auto moves = [&](int i) { return (wps[i].p - wps[i - 1].p).norm() > tol; };
   std::string hint;
   if (failed(1) && moves(1)) {
     hint = std::string("; rest_to_rest holds the arm still at the ") +
@@ -277,7 +277,6 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
                ", re-solved with the seed's last configuration fixed; ";
     geometry.rover_planes_at.reset();
     geometry.fix_last = true;
-    out.shadow_fallback = true;
     restart_cold = true;
     return true;
   };
@@ -326,7 +325,6 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
         history += "round " + std::to_string(round) + " " + shades +
                    ", re-solved with shadow planes for the rover at the seed's last pose; ";
         geometry.rover_planes_at = seed_end;
-        out.shadow_fallback = true;
         changed = cold = true;
       } else {
         changed = cold = fix_end(round, shades);
@@ -360,6 +358,8 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     Merge(&geometry.forbidden_rows, report.missing_forbidden);
   }
 
+  // The shadow steps leave their mark in the geometry (fix_end resets the planes it replaces).
+  out.shadow_fallback = geometry.fix_last || geometry.rover_planes_at.has_value();
   out.cancelled = run.cancelled;
   out.time_limit = run.time_limit;
   out.smoothed.solver.status = run.status;

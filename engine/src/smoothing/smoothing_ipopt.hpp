@@ -40,8 +40,8 @@ struct IpoptRunOptions {
   bool monotone_mu = false;
   /// L-BFGS's initial matrix σI with σ = yᵀy/sᵀy (Ipopt's `limited_memory_initialization
   /// scalar2`) instead of sᵀy/sᵀs (`scalar1`, the default): σ is never smaller, so the first
-  /// steps after each update are shorter. The stage's restart when the default L-BFGS solve
-  /// did not converge (docs/smoothing.md, "Newton start").
+  /// steps after each update are shorter. The stage's last restart, after the Newton start or
+  /// after a restoration failure (docs/smoothing.md, "Newton start").
   bool lbfgs_scalar2 = false;
 };
 
