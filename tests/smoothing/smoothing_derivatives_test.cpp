@@ -92,6 +92,18 @@ std::set<RowKind> CheckDerivatives(const SmoothingNlp& nlp, double collision_tol
   std::vector<double> vals(nnz);
   nlp.JacobianStructure(rows.data(), cols.data());
   nlp.JacobianValues(x.data(), vals.data());
+  {
+    // The Ipopt adapter's eval_g takes the rows from JacobianValues (and keeps the Jacobian for
+    // eval_jac_g): they must be Constraints' numbers bit for bit, and the Jacobian the same.
+    std::vector<double> g_plain(m), g_fused(m), vals_fused(nnz);
+    nlp.Constraints(x.data(), g_plain.data());
+    nlp.JacobianValues(x.data(), vals_fused.data(), g_fused.data());
+    for (int r = 0; r < m; ++r) {
+      EXPECT_EQ(g_fused[r], g_plain[r])
+          << "row " << r << " (" << RowKindName(nlp.KindOfRow(r)) << ")";
+    }
+    EXPECT_EQ(vals_fused, vals);
+  }
   std::vector<double> dense(static_cast<std::size_t>(n) * m, 0.0);
   std::vector<char> in_pattern(dense.size(), 0);
   for (int k = 0; k < nnz; ++k) {

@@ -144,12 +144,21 @@ void SmoothingNlp::Constraints(const double* x, double* g) const {
   });
 }
 
-void SmoothingNlp::JacobianValues(const double* x, double* values) const {
+void SmoothingNlp::JacobianValues(const double* x, double* values, double* g) const {
   std::copy(lin_coef_.begin(), lin_coef_.end(), values);
-  g_scratch_.resize(static_cast<std::size_t>(n_rows_));
+  if (g != nullptr) {
+    for (const LinearRow& r : linear_) {
+      double v = 0.0;
+      for (int k = 0; k < r.nnz; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
+      g[r.row] = v;
+    }
+  } else {
+    g_scratch_.resize(static_cast<std::size_t>(n_rows_));
+    g = g_scratch_.data();
+  }
   ForEach(*executor_, static_cast<int>(blocks_.size()), [&](int k, int slot) {
     const Block& b = blocks_[k];
-    EvalBlock(b, x, g_scratch_.data() + b.row0, values + b.jac0, slot);
+    EvalBlock(b, x, g + b.row0, values + b.jac0, slot);
   });
   int k = slack_jac0_;  // the slack columns, in JacobianStructure's order
   for (const Block& b : blocks_) {

@@ -81,17 +81,26 @@ class SmoothingTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_g(Index /*n*/, const Number* x, bool /*new_x*/, Index /*m*/, Number* g) override {
+  // eval_g computes the Jacobian on the way (most of the work is shared: the forward kinematics
+  // and the collision witnesses of every sample) and keeps it for eval_jac_g at the same point,
+  // which Ipopt asks for next whenever it accepts the trial point. A rejected trial point wastes
+  // one Jacobian; an accepted one saves one evaluation of the rows.
+  bool eval_g(Index n, const Number* x, bool /*new_x*/, Index /*m*/, Number* g) override {
     const Timer t(run_);
-    nlp_.Constraints(x, g);
+    jac_cache_.resize(static_cast<std::size_t>(nlp_.JacobianNonzeros()));
+    nlp_.JacobianValues(x, jac_cache_.data(), g);
+    jac_cache_x_.assign(x, x + n);
     return true;
   }
 
-  bool eval_jac_g(Index /*n*/, const Number* x, bool /*new_x*/, Index /*m*/, Index /*nele_jac*/,
+  bool eval_jac_g(Index n, const Number* x, bool /*new_x*/, Index /*m*/, Index /*nele_jac*/,
                   Index* iRow, Index* jCol, Number* values) override {
     const Timer t(run_);
     if (values == nullptr) {
       nlp_.JacobianStructure(iRow, jCol);
+    } else if (jac_cache_x_.size() == static_cast<std::size_t>(n) &&
+               std::equal(x, x + n, jac_cache_x_.begin())) {
+      std::copy(jac_cache_.begin(), jac_cache_.end(), values);
     } else {
       nlp_.JacobianValues(x, values);
     }
@@ -189,6 +198,9 @@ class SmoothingTnlp final : public Ipopt::TNLP {
   const IpoptRunOptions& options_;
   IpoptRun* run_;
   std::optional<FdHessian> hessian_;
+  // The Jacobian computed by the last eval_g and its point (eval_g above).
+  std::vector<double> jac_cache_;
+  std::vector<double> jac_cache_x_;
   // RestorationStalled's state.
   bool in_restoration_ = false;
   double resto_best_ = 0.0;
@@ -284,9 +296,10 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
     o.SetNumericValue("acceptable_constr_viol_tol", options.constr_viol_tol);
     o.SetStringValue("linear_solver", "mumps");
-    // MUMPS's QAMD ordering (6) instead of its automatic choice (7): on analog1_paper 18 ms per
-    // iteration against 23 ms, the same iterations and cost (bench/RESULTS.md, 2026-12-15).
-    o.SetIntegerValue("mumps_pivot_order", 6);
+    // MUMPS's AMD ordering (0): on analog1_paper 62 iterations of 11.5 ms against 71 of 15.1 ms
+    // with QAMD (6), and QAMD beat MUMPS's automatic choice (7); the same cost. On 65 random
+    // sweep plans the same statuses and costs (docs/smoothing.md, 2026-12-23).
+    o.SetIntegerValue("mumps_pivot_order", 0);
     // Ipopt relaxes every bound by 1e-8 by default; our limits already sit kLimitSafety inside
     // the spec's, and a relaxation that large would carry a solution over them.
     o.SetNumericValue("bound_relax_factor", 1e-10);

@@ -212,7 +212,9 @@ class SmoothingNlp {
   [[nodiscard]] double Objective(const double* x) const;
   void ObjectiveGradient(const double* x, double* grad) const;
   void Constraints(const double* x, double* g) const;
-  void JacobianValues(const double* x, double* values) const;
+  /// The Jacobian's values in JacobianStructure's order; with `g`, the rows' values too (the
+  /// same numbers as Constraints, computed on the way).
+  void JacobianValues(const double* x, double* values, double* g = nullptr) const;
   /// I_TV, I_SNV and σ·I_TV + (1-σ)·I_SNV of the trajectory x.
   [[nodiscard]] Cost CostParts(const double* x) const;
 
