@@ -15,7 +15,11 @@ option(OWB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OWB_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(OWB_BROWSER_TESTS "Build the replay page's headless-browser test (label browser)" ON)
 option(OWB_WERROR "Treat warnings as errors" OFF)
-option(OWB_NATIVE "Tune for this machine (-march=native)" OFF)
+# For benchmarks only: -march=native changes rounding (FMA contraction, Eigen's AVX packets), so
+# plans may differ in the last bits from the baseline x86-64 build that the tests pin; measured on
+# 2026-12-23, 4 of 328 tests fail there (a bit-for-bit kernel test, an IK branch count at huge
+# coordinates, two Ipopt restart paths).
+option(OWB_NATIVE "Tune for this machine (-march=native; benchmarks only)" OFF)
 option(OWB_CCACHE "Compile through ccache when it is installed" ON)
 
 # ccache only shortens rebuilds (several build trees of one checkout share its objects); the build
@@ -47,6 +51,11 @@ target_compile_options(owb_warnings INTERFACE
   $<$<BOOL:${OWB_WERROR}>:-Werror>)
 if(OWB_NATIVE)
   add_compile_options(-march=native)
+  # With AVX-512, GCC 12 warns -Wmaybe-uninitialized inside its own intrinsics headers as Eigen
+  # inlines them (a false positive), which -Werror would turn into a failed build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(owb_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 add_subdirectory(kernels)
