@@ -282,6 +282,38 @@ TEST(SmoothingDerivatives, NoRestToRestNoTarget) {
   EXPECT_TRUE(seen.count(RowKind::kVelocity));
 }
 
+// From kPadFromIntervals intervals on, linear rows carry their variables' siblings as explicit
+// zeros (PadLinearRow): the derivatives and the rows' values are the same as without, and the
+// pattern really is wider (a velocity row: both control points, all 7 joints), below it not.
+TEST(SmoothingDerivatives, LongTaskPadsTheLinearRows) {
+  auto velocity_row_entries = [](const SmoothingNlp& nlp) {
+    std::vector<int> rows(static_cast<std::size_t>(nlp.JacobianNonzeros()));
+    std::vector<int> cols(rows.size());
+    nlp.JacobianStructure(rows.data(), cols.data());
+    std::map<int, int> per_row;
+    for (int r : rows) {
+      if (nlp.KindOfRow(r) == RowKind::kVelocity) ++per_row[r];
+    }
+    std::set<int> counts;
+    for (const auto& [row, n] : per_row) counts.insert(n);
+    return counts;
+  };
+  const int n_long = 21;  // 20 intervals
+  Problem p = test::LineProblem(n_long);
+  p.planner.smoothing.samples_per_interval = 3;
+  const SmoothingNlp padded(p, test::RawSeed(p, test::LineBases(n_long)));
+  EXPECT_EQ(velocity_row_entries(padded), std::set<int>{14});
+  const std::set<RowKind> seen = CheckDerivatives(padded);
+  EXPECT_TRUE(seen.count(RowKind::kVelocity));
+  EXPECT_TRUE(seen.count(RowKind::kAcceleration));
+
+  const int n_short = 20;  // 19 intervals
+  Problem q = test::LineProblem(n_short);
+  q.planner.smoothing.samples_per_interval = 3;
+  const SmoothingNlp plain(q, test::RawSeed(q, test::LineBases(n_short)));
+  EXPECT_EQ(velocity_row_entries(plain), std::set<int>{2});
+}
+
 TEST(SmoothingDerivatives, TargetCostMatchesTheCostModule) {
   const Problem p = test::LineProblem(2);
   for (const Eigen::Vector3d& qb :

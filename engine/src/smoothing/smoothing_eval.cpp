@@ -135,7 +135,7 @@ void SmoothingNlp::ObjectiveGradient(const double* x, double* grad) const {
 void SmoothingNlp::Constraints(const double* x, double* g) const {
   for (const LinearRow& r : linear_) {
     double v = 0.0;
-    for (int k = 0; k < r.nnz; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
+    for (int k = 0; k < r.terms; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
     g[r.row] = v;
   }
   ForEach(*executor_, static_cast<int>(blocks_.size()), [&](int k, int slot) {
@@ -149,7 +149,7 @@ void SmoothingNlp::JacobianValues(const double* x, double* values, double* g) co
   if (g != nullptr) {
     for (const LinearRow& r : linear_) {
       double v = 0.0;
-      for (int k = 0; k < r.nnz; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
+      for (int k = 0; k < r.terms; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
       g[r.row] = v;
     }
   } else {

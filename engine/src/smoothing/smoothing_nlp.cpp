@@ -148,12 +148,42 @@ int SmoothingNlp::AddLinear(RowKind kind, std::initializer_list<std::pair<int, d
     lin_cols_.push_back(col);
     lin_coef_.push_back(coef);
   }
-  r.nnz = static_cast<int>(terms.size());
+  r.terms = static_cast<int>(terms.size());
+  PadLinearRow(&r);
+  r.nnz = static_cast<int>(lin_cols_.size()) - r.nz0;
   linear_.push_back(r);
   row_kind_.push_back(kind);
   g_l_.push_back(lo);
   g_u_.push_back(hi);
   return r.row;
+}
+
+// On long tasks MUMPS's time per factorisation grows with the number of distinct row patterns,
+// not only with the non-zeros: without analog1_paper's 273 two-entry velocity rows an iteration
+// takes 7.4 instead of 9.2 ms. Rows with one pattern are indistinguishable to the ordering and
+// eliminated together, so from kPadFromIntervals intervals on every linear row gets the columns
+// of its variables' siblings as explicit zeros: all 7 joints of each control point it touches,
+// all 3 coordinates of each base waypoint. The velocity rows of one pair of control points then
+// share a pattern, and so do the acceleration rows of three and the rest rows. The rows' values
+// are unchanged (only the first `terms` entries are evaluated) and so is the Jacobian as a
+// matrix. Measured (docs/smoothing.md): analog1_paper's smoothing benchmark (39 intervals) the
+// same 62 iterations and cost at 0.88× the time per iteration; its first 30 waypoints 0.94×;
+// random tasks of 3–12 waypoints 0.74–1.14× per iteration, mostly 1.05–1.08× at 8–11, with
+// Ipopt's path perturbed: shorter tasks keep the plain rows.
+void SmoothingNlp::PadLinearRow(LinearRow* r) {
+  if (n_wp_ - 1 < kPadFromIntervals) return;
+  const int base_end = 3 * n_wp_;
+  const int end = r->nz0 + r->terms;
+  for (int k = r->nz0; k < end; ++k) {
+    const int col = lin_cols_[static_cast<std::size_t>(k)];
+    const int first = col < base_end ? 3 * (col / 3) : base_end + 7 * ((col - base_end) / 7);
+    const int size = col < base_end ? 3 : 7;
+    for (int v = first; v < first + size; ++v) {
+      if (std::find(lin_cols_.begin() + r->nz0, lin_cols_.end(), v) != lin_cols_.end()) continue;
+      lin_cols_.push_back(v);
+      lin_coef_.push_back(0.0);
+    }
+  }
 }
 
 void SmoothingNlp::BuildLinearRows() {

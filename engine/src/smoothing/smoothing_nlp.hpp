@@ -236,6 +236,8 @@ class SmoothingNlp {
   struct PointEval;
 
   void BuildLinearRows();
+  /// Widens the pattern of the linear row just added with explicit zeros (see the .cpp).
+  void PadLinearRow(LinearRow* r);
   void BuildBlocks();
   void BuildGeometryBlocks();
   void ResizeGeometryScratch();

@@ -63,10 +63,14 @@ struct SmoothingNlp::Block {
   double s = 0.0;
 };
 
+/// From this many intervals on, linear rows get their siblings' columns (PadLinearRow).
+constexpr int kPadFromIntervals = 20;
+
 struct SmoothingNlp::LinearRow {
   int row = 0;
   int nz0 = 0;
-  int nnz = 0;
+  int nnz = 0;    ///< entries of the row's pattern: its terms, then explicit zeros (PadLinearRow)
+  int terms = 0;  ///< the first `terms` entries carry the row's coefficients
 };
 
 struct SmoothingNlp::PointEval {
