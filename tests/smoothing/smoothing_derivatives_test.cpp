@@ -283,8 +283,9 @@ TEST(SmoothingDerivatives, NoRestToRestNoTarget) {
 }
 
 // From kPadFromIntervals intervals on, linear rows carry their variables' siblings as explicit
-// zeros (PadLinearRow): the derivatives and the rows' values are the same as without, and the
-// pattern really is wider (a velocity row: both control points, all 7 joints), below it not.
+// zeros (PadLinearRow): the derivatives still match finite differences with nothing outside the
+// pattern, the fused rows match Constraints, and the pattern really is wider (a velocity row:
+// both control points, all 7 joints); below the threshold it is not.
 TEST(SmoothingDerivatives, LongTaskPadsTheLinearRows) {
   auto velocity_row_entries = [](const SmoothingNlp& nlp) {
     std::vector<int> rows(static_cast<std::size_t>(nlp.JacobianNonzeros()));

@@ -87,6 +87,7 @@ class SmoothingTnlp final : public Ipopt::TNLP {
   // one Jacobian; an accepted one saves one evaluation of the rows.
   bool eval_g(Index n, const Number* x, bool /*new_x*/, Index /*m*/, Number* g) override {
     const Timer t(run_);
+    jac_cache_x_.clear();  // no stale pairing if the evaluation throws half-way
     jac_cache_.resize(static_cast<std::size_t>(nlp_.JacobianNonzeros()));
     nlp_.JacobianValues(x, jac_cache_.data(), g);
     jac_cache_x_.assign(x, x + n);
@@ -296,9 +297,9 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     o.SetNumericValue("constr_viol_tol", options.constr_viol_tol);
     o.SetNumericValue("acceptable_constr_viol_tol", options.constr_viol_tol);
     o.SetStringValue("linear_solver", "mumps");
-    // MUMPS's AMD ordering (0): on analog1_paper 62 iterations of 11.5 ms against 71 of 15.1 ms
-    // with QAMD (6), and QAMD beat MUMPS's automatic choice (7); the same cost. On 65 random
-    // sweep plans the same statuses and costs (docs/smoothing.md, 2026-12-23).
+    // MUMPS's AMD ordering (0): on analog1_paper 62 iterations of 10.0 ms against 71 of 13.4–13.7
+    // ms with QAMD (6) at 2 threads, and QAMD beat MUMPS's automatic choice (7); the same cost. On
+    // 65 random sweep plans the same statuses and costs (bench/RESULTS.md, 2026-12-23).
     o.SetIntegerValue("mumps_pivot_order", 0);
     // Ipopt relaxes every bound by 1e-8 by default; our limits already sit kLimitSafety inside
     // the spec's, and a relaxation that large would carry a solution over them.
