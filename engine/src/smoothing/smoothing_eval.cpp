@@ -132,12 +132,16 @@ void SmoothingNlp::ObjectiveGradient(const double* x, double* grad) const {
   }
 }
 
-void SmoothingNlp::Constraints(const double* x, double* g) const {
+void SmoothingNlp::LinearRowValues(const double* x, double* g) const {
   for (const LinearRow& r : linear_) {
     double v = 0.0;
     for (int k = 0; k < r.terms; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
     g[r.row] = v;
   }
+}
+
+void SmoothingNlp::Constraints(const double* x, double* g) const {
+  LinearRowValues(x, g);
   ForEach(*executor_, static_cast<int>(blocks_.size()), [&](int k, int slot) {
     const Block& b = blocks_[k];
     EvalBlock(b, x, g + b.row0, nullptr, slot);
@@ -147,11 +151,7 @@ void SmoothingNlp::Constraints(const double* x, double* g) const {
 void SmoothingNlp::JacobianValues(const double* x, double* values, double* g) const {
   std::copy(lin_coef_.begin(), lin_coef_.end(), values);
   if (g != nullptr) {
-    for (const LinearRow& r : linear_) {
-      double v = 0.0;
-      for (int k = 0; k < r.terms; ++k) v += lin_coef_[r.nz0 + k] * x[lin_cols_[r.nz0 + k]];
-      g[r.row] = v;
-    }
+    LinearRowValues(x, g);
   } else {
     g_scratch_.resize(static_cast<std::size_t>(n_rows_));
     g = g_scratch_.data();

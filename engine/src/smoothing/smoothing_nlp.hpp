@@ -236,6 +236,8 @@ class SmoothingNlp {
   struct PointEval;
 
   void BuildLinearRows();
+  /// The linear rows' values (their own terms, not the padding) into g.
+  void LinearRowValues(const double* x, double* g) const;
   /// Widens the pattern of the linear row just added with explicit zeros (see the .cpp).
   void PadLinearRow(LinearRow* r);
   void BuildBlocks();
