@@ -172,12 +172,13 @@ int SmoothingNlp::AddLinear(RowKind kind, std::initializer_list<std::pair<int, d
 // Ipopt's path perturbed: shorter tasks keep the plain rows.
 void SmoothingNlp::PadLinearRow(LinearRow* r) {
   if (n_wp_ - 1 < kPadFromIntervals) return;
-  const int base_end = 3 * n_wp_;
+  const int base_end = 3 * n_wp_;  // base waypoint i is [3i, 3i + 3), then ControlIndex
   const int end = r->nz0 + r->terms;
   for (int k = r->nz0; k < end; ++k) {
     const int col = lin_cols_[static_cast<std::size_t>(k)];
-    const int first = col < base_end ? 3 * (col / 3) : base_end + 7 * ((col - base_end) / 7);
-    const int size = col < base_end ? 3 : 7;
+    const bool base = col < base_end;
+    const int first = base ? 3 * (col / 3) : ControlIndex((col - base_end) / 7, 0);
+    const int size = base ? 3 : 7;
     for (int v = first; v < first + size; ++v) {
       if (std::find(lin_cols_.begin() + r->nz0, lin_cols_.end(), v) != lin_cols_.end()) continue;
       lin_cols_.push_back(v);
