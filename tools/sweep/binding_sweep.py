@@ -100,7 +100,8 @@ def main():
         if every:
             r = plan(a.optiwb, s, os.path.join(work, "smooth_" + tag), True)
             sm = r.get("smoothed", {})
-            line.append(f"| {r['status']:8s} {sm.get('cost_continuous', {}).get('total', float('nan')):.3f}"
+            cost = sm.get("cost_continuous", {}).get("total", float("nan"))
+            line.append(f"| {r['status']:8s} {cost:.3f}"
                         f" it {sm.get('solver', {}).get('iterations')}"
                         f" t {r['stats']['time_s']['smoothing']:.2f}")
         print("  ".join(line), flush=True)
