@@ -21,30 +21,23 @@ import argparse
 import itertools
 import json
 import os
-import shutil
-import subprocess
 import tempfile
+
+from sweep_run import check, copy_assets, plan
 
 ROWS = {"forbidden_areas": "forbidden_area", "environment_collision": "environment_collision",
         "shadow": "shadow"}
 
 
-def plan(optiwb, scenario, path, smoothing):
+def plan_variant(optiwb, scenario, path, smoothing):
     s = json.loads(json.dumps(scenario))
     s.setdefault("planner", {}).setdefault("smoothing", {})["enabled"] = smoothing
-    with open(path + ".json", "w") as f:
-        json.dump(s, f)
-    subprocess.run([optiwb, "plan", path + ".json", "-o", path + ".result.json", "-q"],
-                   capture_output=True, check=False)
-    with open(path + ".result.json") as f:
-        return json.load(f)
+    return plan(optiwb, s, path)
 
 
 def binds(optiwb, full_path, result_path, row):
-    out = subprocess.run([optiwb, "check", full_path, result_path], capture_output=True,
-                         text=True, check=False).stdout
     return any(line.strip().startswith(row + " ") and " FAIL " in line
-               for line in out.splitlines())
+               for line in check(optiwb, full_path, result_path).splitlines())
 
 
 def pairs(text):
@@ -63,11 +56,7 @@ def main():
     ap.add_argument("--workdir", default=None)
     a = ap.parse_args()
     work = a.workdir or tempfile.mkdtemp(prefix="owb_bind_")
-    os.makedirs(work, exist_ok=True)
-    src_dir = os.path.dirname(os.path.abspath(a.scenario))
-    for f in os.listdir(src_dir):  # meshes and maps the scenario refers to
-        if not f.endswith(".json"):
-            shutil.copy(os.path.join(src_dir, f), work)
+    copy_assets(a.scenario, work)
     with open(a.scenario) as f:
         base = json.load(f)
     for sun, rock in itertools.product(pairs(a.suns), pairs(a.rocks)):
@@ -83,7 +72,7 @@ def main():
                     o["p"] = [rock[0], rock[1], o["p"][2]]
         tag = f"sun{sun[0]:g}_{sun[1]:g}" + (f"_rock{rock[0]:g}_{rock[1]:g}" if rock else "")
         full = os.path.join(work, "on_" + tag)
-        on = plan(a.optiwb, s, full, False)
+        on = plan_variant(a.optiwb, s, full, False)
         if "cost" not in on.get("ddp", {}):
             print(f"{tag:28s} no DDP plan: {on.get('message', '')[:120]}", flush=True)
             continue
@@ -93,12 +82,12 @@ def main():
             v = json.loads(json.dumps(s))
             v["planner"].setdefault("constraints", {})[c] = False
             path = os.path.join(work, f"off_{c}_{tag}")
-            r = plan(a.optiwb, v, path, False)
+            r = plan_variant(a.optiwb, v, path, False)
             b = binds(a.optiwb, full + ".json", path + ".result.json", row)
             every = every and b
             line.append(f"{c.split('_')[0][:6]} {'B' if b else '-'}{r['ddp']['cost']['total']:.3f}")
         if every:
-            r = plan(a.optiwb, s, os.path.join(work, "smooth_" + tag), True)
+            r = plan_variant(a.optiwb, s, os.path.join(work, "smooth_" + tag), True)
             sm = r.get("smoothed", {})
             cost = sm.get("cost_continuous", {}).get("total", float("nan"))
             line.append(f"| {r['status']:8s} {cost:.3f}"

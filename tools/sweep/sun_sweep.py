@@ -15,10 +15,10 @@ against the shadow-on variant: the shadow binds), and the message of a plan that
 import itertools
 import json
 import os
-import shutil
-import subprocess
 import sys
 import tempfile
+
+from sweep_run import check, copy_assets, plan
 
 
 def main():
@@ -29,29 +29,20 @@ def main():
     azs = [float(a) for a in sys.argv[3].split(',')]
     els = [float(e) for e in sys.argv[4].split(',')]
     work = sys.argv[5] if len(sys.argv) > 5 else tempfile.mkdtemp(prefix='owb_sun_')
-    os.makedirs(work, exist_ok=True)
-    src_dir = os.path.dirname(os.path.abspath(scenario))
-    for f in os.listdir(src_dir):  # meshes and maps the scenario refers to
-        if not f.endswith('.json'):
-            shutil.copy(os.path.join(src_dir, f), work)
+    copy_assets(scenario, work)
     base = json.load(open(scenario))
     for az, el in itertools.product(azs, els):
-        paths = {}
+        paths, results = {}, {}
         for shadow in (True, False):
             s = json.loads(json.dumps(base))
             s['environment']['sun']['azimuth_deg'] = az
             s['environment']['sun']['elevation_deg'] = el
             s.setdefault('planner', {}).setdefault('constraints', {})['shadow'] = shadow
             name = os.path.join(work, f'sun_{az:g}_{el:g}_{"on" if shadow else "off"}')
-            json.dump(s, open(name + '.json', 'w'), indent=1)
-            subprocess.run([optiwb, 'plan', name + '.json', '-o', name + '.result.json'],
-                           capture_output=True, check=False)
+            results[shadow] = plan(optiwb, s, name)
             paths[shadow] = name
-        on = json.load(open(paths[True] + '.result.json'))
-        check = subprocess.run([optiwb, 'check', paths[True] + '.json',
-                                paths[False] + '.result.json'],
-                               capture_output=True, text=True, check=False)
-        binds = 'shadow' in check.stdout
+        on = results[True]
+        binds = 'shadow' in check(optiwb, paths[True] + '.json', paths[False] + '.result.json')
         ddp = on['ddp']['cost_continuous']['total'] if on.get('ddp') else float('nan')
         sm = on['smoothed']['cost_continuous']['total'] if on.get('smoothed') else float('nan')
         line = (f'az {az:7.2f} el {el:5.1f}  {on["status"]:9s} ddp {ddp:8.3f} '

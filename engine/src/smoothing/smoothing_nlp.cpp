@@ -172,7 +172,7 @@ int SmoothingNlp::AddLinear(RowKind kind, std::initializer_list<std::pair<int, d
 // Ipopt's path perturbed: shorter tasks keep the plain rows.
 void SmoothingNlp::PadLinearRow(LinearRow* r) {
   if (n_wp_ - 1 < kPadFromIntervals) return;
-  const int base_end = 3 * n_wp_;  // base waypoint i is [3i, 3i + 3), then ControlIndex
+  const int base_end = ControlIndex(0, 0);  // base waypoint i is [3i, 3i + 3) before it
   const int end = r->nz0 + r->terms;
   for (int k = r->nz0; k < end; ++k) {
     const int col = lin_cols_[static_cast<std::size_t>(k)];
