@@ -42,6 +42,7 @@ owb_add_test(ddp_test LABELS unit SOURCES
 
 owb_add_test(smoothing_test LABELS unit SOURCES
   smoothing/bspline_test.cpp
+  smoothing/restoration_stall_test.cpp
   smoothing/shadow_planes_test.cpp
   smoothing/smoothing_derivatives_test.cpp
   smoothing/smoothing_test.cpp

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "smoothing/restoration_stall.hpp"
 #include "smoothing/smoothing_hessian.hpp"
 
 namespace owb {
@@ -169,28 +170,11 @@ class SmoothingTnlp final : public Ipopt::TNLP {
   // The caller's stop (cancel flag, deadline); sets the run's flag.
   bool StopRequested() { return RequestedStop(options_, &run_->cancelled, &run_->time_limit); }
 
-  // Tracks the restoration phase's best constraint violation (inf_pr, of the original problem)
-  // and the iteration it was reached; a phase that leaves restoration starts afresh next time.
+  // RestorationStallWatch of this run; records the stall in the run.
   bool RestorationStalled(Ipopt::AlgorithmMode mode, Index iter, Number inf_pr) {
-    if (options_.restoration_stall_iterations <= 0) return false;
-    if (mode != Ipopt::RestorationPhaseMode) {
-      in_restoration_ = false;
-      return false;
-    }
-    if (!in_restoration_ || inf_pr < resto_best_ * (1.0 - kRestorationProgress)) {
-      in_restoration_ = true;
-      resto_best_ = inf_pr;
-      resto_best_iter_ = iter;
-      return false;
-    }
-    resto_best_ = std::min(resto_best_, inf_pr);
-    if (iter - resto_best_iter_ < options_.restoration_stall_iterations) return false;
-    // Not a stall when the violation is already within the tolerance: restoration then works
-    // on the filter's acceptance, not on feasibility (random sweep --wide seed 1367 was stopped
-    // at 3.5e-11).
-    if (resto_best_ <= options_.constr_viol_tol) return false;
+    if (!stall_.Stalled(mode == Ipopt::RestorationPhaseMode, iter, inf_pr)) return false;
     run_->restoration_stalled = true;
-    run_->restoration_violation = resto_best_;
+    run_->restoration_violation = stall_.best();
     return true;
   }
 
@@ -202,10 +186,7 @@ class SmoothingTnlp final : public Ipopt::TNLP {
   // The Jacobian computed by the last eval_g and its point (eval_g above).
   std::vector<double> jac_cache_;
   std::vector<double> jac_cache_x_;
-  // RestorationStalled's state.
-  bool in_restoration_ = false;
-  double resto_best_ = 0.0;
-  Index resto_best_iter_ = 0;
+  RestorationStallWatch stall_{options_.restoration_stall_iterations, options_.constr_viol_tol};
 };
 
 }  // namespace

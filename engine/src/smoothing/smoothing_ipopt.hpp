@@ -29,8 +29,9 @@ struct IpoptRunOptions {
   SmoothingHessian hessian = SmoothingHessian::kLimitedMemory;
   int print_level = 0;
   /// Stop when Ipopt's restoration phase has not lowered the constraint violation by
-  /// kRestorationProgress (relative) for this many restoration iterations: the problem is then
-  /// locally infeasible near the start (status "Restoration_Stalled"). 0 = never.
+  /// kRestorationProgress (relative) for this many restoration iterations while it is above
+  /// constr_viol_tol (RestorationStallWatch): the problem is then locally infeasible near the
+  /// start (status "Restoration_Stalled"). 0 = never.
   int restoration_stall_iterations = 50;
   /// Warm start: the multipliers that go with the start point (sized for this NLP), or null
   /// for a cold start. Ipopt then starts close to the barrier path of the previous solve.
@@ -52,10 +53,6 @@ bool RequestedStop(const IpoptRunOptions& options, bool* cancelled, bool* time_l
 inline const char* StopMessage(bool cancelled) {
   return cancelled ? "smoothing cancelled" : "smoothing stopped by the time limit";
 }
-
-/// The relative drop of the constraint violation that counts as progress of the restoration
-/// phase (IpoptRunOptions::restoration_stall_iterations).
-inline constexpr double kRestorationProgress = 0.01;
 
 struct IpoptRun {
   bool returned_point = false;  ///< x holds Ipopt's last iterate
