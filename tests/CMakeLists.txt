@@ -33,6 +33,7 @@ owb_add_test(kinematics_test LABELS unit SOURCES
 owb_add_test(checker_test LABELS unit SOURCES
   check/check_geometry_test.cpp
   check/checker_test.cpp
+  check/violation_phrase_test.cpp
 )
 
 owb_add_test(ddp_test LABELS unit SOURCES

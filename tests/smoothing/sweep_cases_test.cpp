@@ -241,10 +241,11 @@ TEST(NewtonStart, ARestorationFailureGetsTheScaledRestart) {
 // translates only in interval 1. The TCP misses its tolerance there (0.0202 vs 0.02 m) and the
 // plan is ddp_only; the message says why and what frees the ends, and with them free it smooths.
 TEST(RestToRest, TcpMissingItsToleranceOnTheFirstIntervalSaysWhy) {
-  ExpectRestToRestCase("rest_to_rest_tcp_start.json",
-                       {"tcp_tolerance (interval 1",
-                        "rest_to_rest holds the arm still at the start while the task's TCP moves "
-                        "at 0.1697186 m/s over interval 1 (rest_to_rest false frees the ends)"});
+  ExpectRestToRestCase(
+      "rest_to_rest_tcp_start.json",
+      {"fails validation: tcp_tolerance 0.020", "(limit 0.02) at t = ", "s (interval 1);",
+       "rest_to_rest holds the arm still at the start while the task's TCP moves "
+       "at 0.1697186 m/s over interval 1 (rest_to_rest false frees the ends)"});
 }
 
 // Random sweep --wide seed 1021: `arc`, rectangle footprint, a polygon beside the path. The

@@ -15,17 +15,13 @@
 namespace owb {
 namespace {
 
-// "tcp_position_between 0.02013 (limit 0.02) at t = 12.4 s (interval 13); 3 violations": the first
-// violation with its numbers, so that a user sees how far off and where without re-running.
-std::string ViolationPhrase(const CheckVerdict& v) {
+// The first violation with its numbers (ViolationPhrase), so that a user sees how far off and
+// where without re-running, and how many there are: "...; 3 violations".
+std::string VerdictPhrase(const CheckVerdict& v) {
   if (v.violations.empty()) return "no violation listed";
-  const Violation& f = v.violations.front();
-  std::ostringstream o;
-  o.precision(6);
-  o << f.constraint << " " << f.value << " (limit " << f.limit << ") at t = " << f.t << " s";
-  if (!f.detail.empty()) o << " (" << f.detail << ")";
-  if (v.violations.size() > 1) o << "; " << v.violations.size() << " violations";
-  return o.str();
+  std::string out = ViolationPhrase(v.violations.front());
+  if (v.violations.size() > 1) out += "; " + std::to_string(v.violations.size()) + " violations";
+  return out;
 }
 
 using Clock = std::chrono::steady_clock;
@@ -147,7 +143,7 @@ PlanResult Plan(const Problem& problem, const PlanControls& controls) {
       } else {
         // (The DDP trajectory's own violations, if any, come first and carry "ddp: ".)
         why_not =
-            "the plan with the smoothed trajectory failed the checker (" + ViolationPhrase(v) + ")";
+            "the plan with the smoothed trajectory failed the checker (" + VerdictPhrase(v) + ")";
       }
     }
   }

@@ -1,6 +1,7 @@
 #include "problem/result.hpp"
 
 #include <array>
+#include <cstdio>
 #include <utility>
 
 namespace owb {
@@ -24,6 +25,19 @@ constexpr std::array<std::pair<BaseMotionKind, const char*>, 5> kMotionNames = {
 }};
 
 }  // namespace
+
+std::string ViolationPhrase(const Violation& v) {
+  char buf[96];
+  std::string out = v.constraint;
+  if (v.value != 0.0 || v.limit != 0.0) {
+    std::snprintf(buf, sizeof buf, " %.6g (limit %.6g)", v.value, v.limit);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, " at t = %.6g s", v.t);
+  out += buf;
+  if (!v.detail.empty()) out += " (" + v.detail + ")";
+  return out;
+}
 
 const char* PlanStatusName(PlanStatus s) {
   for (const auto& [v, name] : kStatusNames) {

@@ -72,6 +72,11 @@ struct Violation {
   std::string detail;      ///< which joint / body / obstacle
 };
 
+/// A violation as a phrase for messages: "tcp_position_between 0.0201286 (limit 0.02) at
+/// t = 12.4 s (interval 13)"; one without a quantity (an exact path test: value and limit 0)
+/// has no numbers: "forbidden_path at t = 3.25 s (interval 4)".
+std::string ViolationPhrase(const Violation& v);
+
 struct CheckVerdict {
   std::string verdict = "not_run";  ///< "pass", "fail" or "not_run"
   std::vector<Violation> violations;

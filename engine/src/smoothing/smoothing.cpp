@@ -169,13 +169,6 @@ std::string Number(double v) {
   return buf;
 }
 
-// "tcp_tolerance (interval 27, 0.0200857 vs 0.02)"; a violation without a quantity (an exact
-// path test: value and limit 0) gives only its detail.
-std::string ViolationPhrase(const Violation& v) {
-  if (v.value == 0.0 && v.limit == 0.0) return v.constraint + " (" + v.detail + ")";
-  return v.constraint + " (" + v.detail + ", " + Number(v.value) + " vs " + Number(v.limit) + ")";
-}
-
 // Why the TCP can miss its tolerance on the first or last interval: the arm starts (ends) at
 // rest while the task's TCP moves at full speed there (the task path is linear in t between
 // waypoints), and the base alone may not follow it (random sweep --wide: 5 of 17 ddp_only plans
