@@ -329,13 +329,13 @@ RelaxStats Relax(const IntervalRules& rules, const Stencil& stencil, const Layer
   });
   scratch->pose_bounded.assign(static_cast<std::size_t>(n_tp), 0);
   scratch->candidates.resize(static_cast<std::size_t>(std::max(1, exec.threads())));
-  for (auto& c : scratch->candidates) c.reserve(stencil.MaxEntries());
+  for (auto& c : scratch->candidates) c.list.reserve(stencil.MaxEntries());
 
   exec.For(0, n_tp, kTargetPoseGrain, [&](int b, int e, int slot) {
     if (stop.StopRequested()) return;
     TargetBest best;
     TargetBlock tb;
-    std::vector<RelaxCandidate>& cand = scratch->candidates[static_cast<std::size_t>(slot)];
+    std::vector<RelaxCandidate>& cand = scratch->candidates[static_cast<std::size_t>(slot)].list;
     for (int tp = b; tp < e; ++tp) {
       best.Reset();
       std::int64_t evaluated = 0;

@@ -67,8 +67,14 @@ struct RelaxScratch {
   std::vector<double> pose_from;
   std::vector<std::int32_t> pose_reachable;
   /// Per executor slot: a target pose's admitted source poses (capacity: the stencil's largest
-  /// row, reserved before the loops).
-  std::vector<std::vector<RelaxCandidate>> candidates;
+  /// row, reserved before the loops), each slot's list on a cache line of its own: the list's
+  /// header is written for every admitted source pose, and with the headers side by side every
+  /// push_back moved the line between the cores (the per-target-pose loop took twice its CPU
+  /// time at 2 threads; docs/ddp.md).
+  struct alignas(64) SlotCandidates {
+    std::vector<RelaxCandidate> list;
+  };
+  std::vector<SlotCandidates> candidates;
   std::vector<std::int64_t> pose_bounded;
 };
 
