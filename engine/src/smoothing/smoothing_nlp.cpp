@@ -169,7 +169,8 @@ int SmoothingNlp::AddLinear(RowKind kind, std::initializer_list<std::pair<int, d
 // matrix. Measured (docs/smoothing.md): analog1_paper's smoothing benchmark (39 intervals) the
 // same 62 iterations and cost at 0.88× the time per iteration; its first 30 waypoints 0.94×;
 // random tasks of 3–12 waypoints 0.74–1.14× per iteration, mostly 1.05–1.08× at 8–11, with
-// Ipopt's path perturbed: shorter tasks keep the plain rows.
+// Ipopt's path perturbed; its first 13–19 waypoints 0.98–1.06×, 21–29 waypoints 0.90–0.95×:
+// shorter tasks keep the plain rows.
 void SmoothingNlp::PadLinearRow(LinearRow* r) {
   if (n_wp_ - 1 < kPadFromIntervals) return;
   const int base_end = ControlIndex(0, 0);  // base waypoint i is [3i, 3i + 3) before it
