@@ -211,10 +211,10 @@ TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
                        {"costs more than the DDP seed", "rest_to_rest false frees the ends"});
 }
 
-// Random sweep --wide seed 1067: three waypoints, `arc`, a cost of 0.009. The default L-BFGS
-// (initial matrix sᵀy/sᵀs) takes steps of norm up to 280 from iteration 38 on and wanders until
-// the cap; the Newton start's restoration phase stalls. L-BFGS with the initial matrix scaled
-// by yᵀy/sᵀy converges in 58 iterations to a validated plan cheaper than the seed.
+// Random sweep --wide seed 1166: three waypoints, `arc` without reverse. The default L-BFGS
+// (initial matrix sᵀy/sᵀs) stops at the iteration cap and the Newton start fails too; L-BFGS with
+// the initial matrix scaled by yᵀy/sᵀy converges to a validated plan cheaper than the seed.
+// (Until 2026-12-23 this was seed 1067, which the 10 stored L-BFGS pairs now solve at once.)
 TEST(NewtonStart, ThenAScaledLimitedMemoryStartWhenItFailsToo) {
   const SmoothingOutcome out = SmoothSweepCase("lbfgs_scaled_restart.json");
   const std::string& m = out.smoothed.solver.message;
@@ -226,12 +226,14 @@ TEST(NewtonStart, ThenAScaledLimitedMemoryStartWhenItFailsToo) {
       << m;
 }
 
-// Random sweep --wide seed 1288: the default L-BFGS start ends Restoration_Failed (Ipopt's own),
-// which gets no Newton start; the scaled restart converges in 157 iterations.
+// Random sweep --wide seed 1139: the default L-BFGS start's restoration phase stalls (stopped as
+// Restoration_Stalled), which gets no Newton start; the scaled restart converges. (Until
+// 2026-12-23 this was seed 1288, whose start ended Restoration_Failed with 6 stored L-BFGS pairs;
+// with 10 it stops at the iteration cap and the Newton start solves it.)
 TEST(NewtonStart, ARestorationFailureGetsTheScaledRestart) {
-  const SmoothingOutcome out = SmoothSweepCase("restoration_failed_restart.json");
+  const SmoothingOutcome out = SmoothSweepCase("restoration_stalled_restart.json");
   const std::string& m = out.smoothed.solver.message;
-  EXPECT_NE(m.find("the limited-memory start ended Restoration_Failed"), std::string::npos) << m;
+  EXPECT_NE(m.find("the limited-memory start ended Restoration_Stalled"), std::string::npos) << m;
   EXPECT_NE(m.find("solved by the limited-memory restart"), std::string::npos) << m;
   EXPECT_EQ(m.find("Newton"), std::string::npos) << m;
 }

@@ -293,6 +293,12 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     // Sherman–Morrison update (two back-solves per stored pair every iteration): analog1_paper
     // 0.81× the smoothing time, the same iterations and cost (docs/smoothing.md, 2026-12-19).
     o.SetStringValue("limited_memory_aug_solver", "extended");
+    // Ten stored pairs instead of Ipopt's 6: with the pairs inside the factorisation an iteration
+    // costs about the same with 6, 8 or 10 of them (8.2–8.4 ms on analog1_paper), and the longer
+    // memory takes analog1_paper (shadow off) to the same cost in 57 iterations instead of 62;
+    // over 70 random sweep plans 0.90× / 0.94× the smoothing time (geometric means), one plan
+    // `optimal` instead of `ddp_only`, five local optima moved (docs/smoothing.md, 2026-12-23).
+    o.SetIntegerValue("limited_memory_max_history", 10);
     if (options.lbfgs_scalar2) o.SetStringValue("limited_memory_initialization", "scalar2");
     if (options.warm != nullptr) {
       // Start on the previous solve's barrier path: keep the point and its multipliers where
