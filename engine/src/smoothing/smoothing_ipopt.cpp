@@ -24,6 +24,9 @@ namespace owb {
 
 namespace {
 
+/// L-BFGS pairs kept (Ipopt's default is 6; RunIpopt says why 10).
+constexpr int kLbfgsHistory = 10;
+
 using Clock = std::chrono::steady_clock;
 using Ipopt::Index;
 using Ipopt::Number;
@@ -297,8 +300,9 @@ IpoptRun RunIpopt(const SmoothingNlp& nlp, const std::vector<double>& start,
     // costs about the same with 6, 8 or 10 of them (8.2–8.4 ms on analog1_paper), and the longer
     // memory takes analog1_paper (shadow off) to the same cost in 57 iterations instead of 62;
     // over 70 random sweep plans 0.90× / 0.94× the smoothing time (geometric means), one plan
-    // `optimal` instead of `ddp_only`, five local optima moved (docs/smoothing.md, 2026-12-23).
-    o.SetIntegerValue("limited_memory_max_history", 10);
+    // `optimal` instead of `ddp_only`, five local optima moved; on 109 plans of seeds that had no
+    // part in the choice 97 `optimal` instead of 94, none lost (docs/smoothing.md, 2026-12-23).
+    o.SetIntegerValue("limited_memory_max_history", kLbfgsHistory);
     if (options.lbfgs_scalar2) o.SetStringValue("limited_memory_initialization", "scalar2");
     if (options.warm != nullptr) {
       // Start on the previous solve's barrier path: keep the point and its multipliers where
