@@ -1,6 +1,7 @@
-# libFuzzer targets (issue 8): the scenario reader, the STL reader, the occupancy-map reader and
-# the C API's owb_problem_create_from_json. Only with clang and OWB_FUZZ=ON (configure preset
-# `fuzz`, which also instruments the engine with -fsanitize=fuzzer-no-link,address,undefined).
+# libFuzzer targets (issue 8): the scenario reader, the STL reader, the occupancy-map reader,
+# the C API's owb_problem_create_from_json, and owb_solve on small generated scenarios. Only
+# with clang and OWB_FUZZ=ON (configure preset `fuzz`, which also instruments the engine with
+# -fsanitize=fuzzer-no-link,address,undefined).
 # ctest label `fuzz`: each target runs for OWB_FUZZ_SECONDS on a corpus seeded, at configure
 # time, from scenarios/, tests/data/broken/ and the test data (copied into the build tree, not
 # kept in git). The longer run is documented in docs/reliability.md.
@@ -69,3 +70,18 @@ owb_add_fuzzer(fuzz_capi_json SOURCES fuzz_capi_json.cpp
 target_include_directories(fuzz_capi_json PRIVATE ${src}/engine/include)
 target_compile_definitions(fuzz_capi_json PRIVATE OWB_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(fuzz_capi_json PRIVATE owb_engine)
+
+# owb_solve on small scenarios the bytes describe (a plan per input: a few executions a second).
+# FuzzedDataProvider turns any bytes, the empty input included, into a scenario.
+owb_add_fuzzer(fuzz_capi_solve SOURCES fuzz_capi_solve.cpp
+  ${src}/engine/src/capi/capi_core.cpp ${src}/engine/src/capi/capi_result.cpp SEEDS)
+target_include_directories(fuzz_capi_solve PRIVATE ${src}/engine/include)
+target_compile_definitions(fuzz_capi_solve PRIVATE OWB_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(fuzz_capi_solve PRIVATE owb_engine nlohmann_json::nlohmann_json)
+# A starting corpus of byte strings (the same ones on every configure): without it libFuzzer starts
+# from the empty input, whose scenario takes every option's first value, and grows its inputs a
+# few bytes at a time.
+foreach(i RANGE 1 20)
+  string(RANDOM LENGTH 240 RANDOM_SEED ${i} bytes)
+  file(WRITE ${seed_root}/fuzz_capi_solve/random_${i} "${bytes}")
+endforeach()
