@@ -82,6 +82,9 @@ nlohmann::json Obstacle(FuzzedDataProvider* in, int k) {
 
 std::string MakeScenario(FuzzedDataProvider* in) {
   nlohmann::json j = {{"format", "optiwb-scenario/1"}, {"name", "fuzz_solve"}};
+  // First, so that it gets bytes of its own: a value read after the input is exhausted takes
+  // the minimum (false), and most inputs would plan without the smoothing stage.
+  const bool smooth = in->ConsumeBool();
   const int n = in->ConsumeIntegralInRange<int>(2, 4);
   double x = Real(in, 0.6, 1.3);
   double y = Real(in, -0.4, 0.4);
@@ -133,7 +136,6 @@ std::string MakeScenario(FuzzedDataProvider* in) {
   p["base_acceleration"] = in->ConsumeBool();
   p["collision_margin"] = Real(in, 0.0, 0.05);
   p["rolling_tolerance"] = Real(in, 0.02, 0.12);
-  const bool smooth = in->ConsumeBool();
   p["smoothing"] = {{"enabled", smooth},
                     {"samples_per_interval", in->ConsumeIntegralInRange<int>(2, 10)},
                     {"rest_to_rest", in->ConsumeBool()},
@@ -159,6 +161,13 @@ double Total(const owb_result* r, int kind) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   FuzzedDataProvider in(data, size);
   const std::string scenario = MakeScenario(&in);
+  // OWB_FUZZ_SCENARIO_OUT=file: the scenario of the (last) input, for `optiwb plan` and `check`.
+  if (const char* out = std::getenv("OWB_FUZZ_SCENARIO_OUT")) {
+    if (std::FILE* f = std::fopen(out, "w")) {
+      std::fputs(scenario.c_str(), f);
+      std::fclose(f);
+    }
+  }
   owb_problem* problem = nullptr;
   const int created = owb_problem_create_from_json(scenario.c_str(), "", &problem);
   if (created != OWB_STATUS_OK) {
@@ -211,9 +220,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     default:
       Die("a plan status outside the table", scenario);
   }
-  // OWB_FUZZ_VERBOSE=1: one line per input (to see the mix of outcomes a corpus explores).
-  if (std::getenv("OWB_FUZZ_VERBOSE") != nullptr)
-    std::fprintf(stderr, "owb_solve: %s\n", owb_plan_status_string(status));
+  // OWB_FUZZ_VERBOSE=1: one line per input, its status and message (to see the mix of outcomes
+  // a corpus explores).
+  if (std::getenv("OWB_FUZZ_VERBOSE") != nullptr) {
+    std::string message(4096, '\0');
+    std::size_t length = 0;
+    if (owb_result_text(result, OWB_TEXT_MESSAGE, 0, message.data(), message.size(), &length) !=
+        OWB_STATUS_OK)
+      message.clear();
+    std::fprintf(stderr, "owb_solve: %s | %s\n", owb_plan_status_string(status), message.c_str());
+  }
   std::size_t json_size = 0;
   if (owb_result_json(result, nullptr, 0, &json_size) != OWB_STATUS_OK || json_size == 0)
     Die("no result JSON", scenario);
