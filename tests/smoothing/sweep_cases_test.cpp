@@ -22,6 +22,7 @@
 #include "smoothing/smoothing_hessian.hpp"
 #include "smoothing/smoothing_ipopt.hpp"
 #include "smoothing/smoothing_nlp.hpp"
+#include "smoothing/smoothing_validate.hpp"
 #include "smoothing_fixture.hpp"
 
 namespace owb {
@@ -258,6 +259,20 @@ TEST(RestToRest, TcpMissingItsToleranceOnTheFirstIntervalSaysWhy) {
 TEST(ForbiddenRepair, AnArcThatEntersAnAreaBetweenTheSamplesIsRepaired) {
   const SmoothingOutcome out = SmoothSweepCase("forbidden_arc_bulge.json");
   EXPECT_GE(out.stats.forbidden_repairs, 1);
+}
+
+// fuzz_capi_solve (2026-12-23): three waypoints 0.5 s apart, samples_per_interval 2, a 5 mm TCP
+// tolerance. The validation checked the TCP on 4 × 2 samples per interval, which hold few of the
+// checker's 20: the stage's solution passed, the checker found the TCP 6 µm beyond the
+// tolerance at s = 0.65 of interval 2, and the plan was ddp_only. On TcpValidationSamples (20
+// here) the validation sees it and the repair round tightens that interval's rows; the result
+// passes the checker (SmoothSweepCase), which it does not with 4 × 2 samples.
+TEST(SweepCases, TcpValidatedOnTheCheckersSamples) {
+  EXPECT_EQ(TcpValidationSamples(2), 20);
+  EXPECT_EQ(TcpValidationSamples(6), 40);
+  EXPECT_EQ(TcpValidationSamples(10), 40);
+  const SmoothingOutcome out = SmoothSweepCase("tcp_checker_samples.json");
+  EXPECT_TRUE(out.success);
 }
 
 }  // namespace

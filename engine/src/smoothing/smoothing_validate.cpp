@@ -10,10 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "check/checker.hpp"
 #include "collision/collision_model.hpp"
 #include "forbidden/forbidden_map.hpp"
 
 namespace owb {
+
+static_assert(CheckOptions{}.samples_per_interval == kCheckerSamplesPerInterval,
+              "the TCP validation must include the checker's samples");
 
 namespace {
 
@@ -103,9 +107,9 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
   std::set<GeometryRowSpec> add_c, add_f;
   const double margin = ps.collision_margin;
 
-  // The TCP tolerance between waypoints, on kTcpValidationFactor × the NLP's samples.
+  // The TCP tolerance between waypoints, on TcpValidationSamples (the checker's among them).
   const double tol = ps.smoothing.tcp_tolerance;
-  const int s_tcp = kTcpValidationFactor * s_nlp;
+  const int s_tcp = TcpValidationSamples(s_nlp);
   for (int i = 1; i < n && tol > 0.0; ++i) {
     const double t0 = wps[i - 1].t;
     const double dt = wps[i].t - t0;

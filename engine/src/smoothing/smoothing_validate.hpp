@@ -1,10 +1,11 @@
 // The smoothing stage's own verdict on its solution (problem.md §6: never report a
 // constraint-breaking trajectory as a success): every §4 constraint and the task on the dense
-// sampling of §6 (samples_per_interval; the TCP tolerance on kTcpValidationFactor times as many
-// samples), with the limit rule of problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint
-// equalities to 1e-6.
+// sampling of §6 (samples_per_interval; the TCP tolerance on TcpValidationSamples, at least
+// kTcpValidationFactor times as many and the checker's among them), with the limit rule of
+// problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -36,10 +37,23 @@ struct ValidationReport {
   std::vector<int> forbidden_path;
 };
 
-/// TCP samples per interval of the validation: this many times the NLP's (its rows hold the
-/// tolerance at the NLP's samples only; the checker samples 20 per interval, and 4 × 10
-/// includes those).
+/// TCP samples per interval of the validation: at least this many times the NLP's (its rows
+/// hold the tolerance at the NLP's samples only), rounded up to a multiple of the checker's
+/// samples per interval so that each of those is among them (TcpValidationSamples).
 inline constexpr int kTcpValidationFactor = 4;
+/// The checker's default dense samples per interval (CheckOptions::samples_per_interval; a
+/// static_assert in smoothing_validate.cpp keeps the two equal).
+inline constexpr int kCheckerSamplesPerInterval = 20;
+
+/// kTcpValidationFactor × nlp_samples rounded up to a multiple of kCheckerSamplesPerInterval:
+/// 40 at the default 10 samples; 20 at 2–5, where 4 × the NLP's samples missed the checker's
+/// (a fuzzed plan with 2 samples per interval passed the validation and then failed the
+/// checker's TCP tolerance by 6 µm at s = 0.65, and was lost to ddp_only).
+inline int TcpValidationSamples(int nlp_samples) {
+  const int s = kTcpValidationFactor * std::max(1, nlp_samples);
+  return (s + kCheckerSamplesPerInterval - 1) / kCheckerSamplesPerInterval *
+         kCheckerSamplesPerInterval;
+}
 
 /// "chassis 0.200 m inside the ray" for a report with shadow_bodies, else "".
 std::string ShadowPhrase(const ValidationReport& report);
