@@ -74,7 +74,7 @@ target_link_libraries(fuzz_capi_json PRIVATE owb_engine)
 # owb_solve on small scenarios the bytes describe (a plan per input: a few executions a second).
 # FuzzedDataProvider turns any bytes, the empty input included, into a scenario.
 owb_add_fuzzer(fuzz_capi_solve SOURCES fuzz_capi_solve.cpp
-  ${src}/engine/src/capi/capi_core.cpp ${src}/engine/src/capi/capi_result.cpp SEEDS)
+  ${src}/engine/src/capi/capi_core.cpp ${src}/engine/src/capi/capi_result.cpp)
 target_include_directories(fuzz_capi_solve PRIVATE ${src}/engine/include)
 target_compile_definitions(fuzz_capi_solve PRIVATE OWB_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(fuzz_capi_solve PRIVATE owb_engine nlohmann_json::nlohmann_json)

@@ -145,15 +145,9 @@ std::string MakeScenario(FuzzedDataProvider* in) {
   return j.dump();
 }
 
-bool FiniteCost(const owb_result* r, int kind) {
-  owb_cost c{};
-  if (owb_result_cost(r, kind, &c) != OWB_STATUS_OK) return true;  // not available
-  return std::isfinite(c.total) && std::isfinite(c.tv) && std::isfinite(c.snv);
-}
-
-double Total(const owb_result* r, int kind) {
-  owb_cost c{};
-  return owb_result_cost(r, kind, &c) == OWB_STATUS_OK ? c.total : NAN;
+// One cost of the result; false when that trajectory is absent.
+bool CostOf(const owb_result* r, int kind, owb_cost* c) {
+  return owb_result_cost(r, kind, c) == OWB_STATUS_OK;
 }
 
 }  // namespace
@@ -191,15 +185,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t violations = 0;
   if (owb_result_check(result, &verdict, &violations) != OWB_STATUS_OK) Die("check", scenario);
   for (int kind : {OWB_COST_DDP, OWB_COST_DDP_CONTINUOUS, OWB_COST_SMOOTHED}) {
-    if (!FiniteCost(result, kind)) Die("a reported cost is not finite", scenario);
+    owb_cost c{};
+    if (CostOf(result, kind, &c) &&
+        !(std::isfinite(c.total) && std::isfinite(c.tv) && std::isfinite(c.snv)))
+      Die("a reported cost is not finite", scenario);
   }
   switch (status) {
-    case OWB_PLAN_OPTIMAL:
+    case OWB_PLAN_OPTIMAL: {
       if (verdict != OWB_CHECK_PASS || violations != 0) Die("optimal without a pass", scenario);
-      if (!(Total(result, OWB_COST_SMOOTHED) <=
-            Total(result, OWB_COST_DDP_CONTINUOUS) * (1.0 + 1e-9) + 1e-12))
-        Die("optimal but costlier than the DDP trajectory", scenario);
+      owb_cost smoothed{};
+      owb_cost seed{};
+      if (!CostOf(result, OWB_COST_SMOOTHED, &smoothed) ||
+          !CostOf(result, OWB_COST_DDP_CONTINUOUS, &seed) ||
+          !(smoothed.total <= seed.total * (1.0 + 1e-9) + 1e-12))
+        Die("optimal but costlier than the DDP trajectory (or without its costs)", scenario);
       break;
+    }
     case OWB_PLAN_DDP_ONLY:
       if (verdict == OWB_CHECK_NOT_RUN) Die("ddp_only without a verdict", scenario);
       break;

@@ -16,8 +16,11 @@
 
 namespace owb {
 
-static_assert(CheckOptions{}.samples_per_interval == kCheckerSamplesPerInterval,
-              "the TCP validation must include the checker's samples");
+int TcpValidationSamples(int nlp_samples) {
+  const int checker = CheckOptions{}.samples_per_interval;
+  const int s = kTcpValidationFactor * std::max(1, nlp_samples);
+  return (s + checker - 1) / checker * checker;
+}
 
 namespace {
 

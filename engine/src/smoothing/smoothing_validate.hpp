@@ -5,7 +5,6 @@
 // problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
 #pragma once
 
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -41,19 +40,11 @@ struct ValidationReport {
 /// hold the tolerance at the NLP's samples only), rounded up to a multiple of the checker's
 /// samples per interval so that each of those is among them (TcpValidationSamples).
 inline constexpr int kTcpValidationFactor = 4;
-/// The checker's default dense samples per interval (CheckOptions::samples_per_interval; a
-/// static_assert in smoothing_validate.cpp keeps the two equal).
-inline constexpr int kCheckerSamplesPerInterval = 20;
 
-/// kTcpValidationFactor × nlp_samples rounded up to a multiple of kCheckerSamplesPerInterval:
-/// 40 at the default 10 samples; 20 at 2–5, where 4 × the NLP's samples missed the checker's
-/// (a fuzzed plan with 2 samples per interval passed the validation and then failed the
-/// checker's TCP tolerance by 6 µm at s = 0.65, and was lost to ddp_only).
-inline int TcpValidationSamples(int nlp_samples) {
-  const int s = kTcpValidationFactor * std::max(1, nlp_samples);
-  return (s + kCheckerSamplesPerInterval - 1) / kCheckerSamplesPerInterval *
-         kCheckerSamplesPerInterval;
-}
+/// kTcpValidationFactor × nlp_samples rounded up to a multiple of the checker's default samples
+/// per interval (CheckOptions::samples_per_interval, 20): 40 at the default 10 samples; 20 at
+/// 2–5, where 4 × the NLP's samples missed most of the checker's (docs/smoothing.md).
+int TcpValidationSamples(int nlp_samples);
 
 /// "chassis 0.200 m inside the ray" for a report with shadow_bodies, else "".
 std::string ShadowPhrase(const ValidationReport& report);
