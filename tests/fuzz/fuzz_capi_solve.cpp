@@ -162,6 +162,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       std::fclose(f);
     }
   }
+  // OWB_FUZZ_SCENARIO_DIR=dir: write each input's scenario to dir/scenario_<n>.json (n counts the
+  // inputs of the run from 0) and plan nothing: a corpus turned into scenarios for `optiwb plan`
+  // in a build without sanitizers (docs/reliability.md).
+  if (const char* dir = std::getenv("OWB_FUZZ_SCENARIO_DIR")) {
+    static int written = 0;
+    const std::string path = std::string(dir) + "/scenario_" + std::to_string(written++) + ".json";
+    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+      std::fputs(scenario.c_str(), f);
+      std::fclose(f);
+    }
+    return 0;
+  }
   owb_problem* problem = nullptr;
   const int created = owb_problem_create_from_json(scenario.c_str(), "", &problem);
   if (created != OWB_STATUS_OK) {

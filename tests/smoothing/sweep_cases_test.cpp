@@ -7,7 +7,9 @@
 //   margin of the path test that validates them (docs/smoothing.md, "Geometry rows");
 // - the forward rows of `arc` without reverse keep ℓ clear of the limit rule's 1e-12 m;
 // - the forbidden repair round raises an interval's forbidden clearance where the exact base
-//   path entered an area between the rows' samples.
+//   path entered an area between the rows' samples;
+// - the collision repair round raises an interval's collision margin where a pair came inside it
+//   between the rows' samples.
 #include <gtest/gtest.h>
 
 #include <initializer_list>
@@ -273,6 +275,18 @@ TEST(SweepCases, TcpValidatedOnTheCheckersSamples) {
   EXPECT_EQ(TcpValidationSamples(10), 40);
   const SmoothingOutcome out = SmoothSweepCase("tcp_checker_samples.json");
   EXPECT_TRUE(out.success);
+}
+
+// A fuzzed scenario (fuzz_capi_solve corpus, 2026-12-24): samples_per_interval 2, collision
+// margin 0, a thin capsule o0 beside the chassis' path. The collision rows hold the margin at
+// their samples (s = 0, ½, 1) only, and the stage's solution took the chassis 2.5 cm into o0
+// between them (t = 0.8 s); the validation checked the NLP's samples only and called it a
+// success, and the planner's checker then rejected the plan (ddp_only). The validation now also
+// checks the distances on TcpValidationSamples (the checker's among them), and the repair round
+// raises the interval's margin; the result passes the checker (SmoothSweepCase).
+TEST(CollisionRepair, APairInsideTheMarginBetweenTheSamplesIsRepaired) {
+  const SmoothingOutcome out = SmoothSweepCase("chassis_between_samples.json");
+  EXPECT_GE(out.stats.collision_repairs, 1);
 }
 
 }  // namespace

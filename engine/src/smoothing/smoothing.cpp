@@ -38,6 +38,9 @@ constexpr double kTcpRepairShrink = 0.99;
 // The forbidden repair round (RepairForbidden): the first extra clearance, m, and the largest.
 constexpr double kForbiddenRepairStep = 1e-4;
 constexpr double kForbiddenRepairMax = 0.03;
+// The collision repair round (RepairCollision): the smallest extra margin, m, and the largest.
+constexpr double kCollisionRepairStep = 1e-4;
+constexpr double kCollisionRepairMax = 0.03;
 // The Newton start's iteration cap, NewtonStartIterations: kNewtonWork / N (a finite-difference
 // Hessian costs up to about 7 ms per waypoint on this machine, so about 10 s whatever N), at
 // least kNewtonMinIterations, at most the scenario's max_iter.
@@ -226,6 +229,28 @@ int RepairForbidden(const Problem& problem, const ValidationReport& report,
   return changed;
 }
 
+// The collision repair round: the rows hold the margin at their samples (a soft minimum over
+// them), but a pair can come closer between two samples. Each interval where the validation found
+// a pair with a row inside the margin gets its rows' margin raised: by twice the shortfall and
+// at least kCollisionRepairStep, at least ×3 the previous extra, never beyond
+// kCollisionRepairMax. Returns how many intervals were raised.
+int RepairCollision(const ValidationReport& report, SmoothingGeometry* geometry) {
+  int changed = 0;
+  for (std::size_t i = 1; i < report.collision_shortfall.size(); ++i) {
+    const double shortfall = report.collision_shortfall[i];
+    if (!(shortfall > 0.0)) continue;
+    const double extra = geometry->CollisionExtra(static_cast<int>(i));
+    const double next =
+        std::min(kCollisionRepairMax,
+                 std::max({kCollisionRepairStep, 3.0 * extra, extra + 2.0 * shortfall}));
+    if (!(next > extra)) continue;  // already at the largest
+    if (geometry->collision_extra.size() <= i) geometry->collision_extra.resize(i + 1, 0.0);
+    geometry->collision_extra[i] = next;
+    ++changed;
+  }
+  return changed;
+}
+
 // A stop requested now (cancel flag or deadline): recorded in the outcome as Ipopt would.
 bool Stopped(const IpoptRunOptions& opt, SmoothingOutcome* out) {
   if (!RequestedStop(opt, &out->cancelled, &out->time_limit)) return false;
@@ -338,6 +363,11 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     if (!report.forbidden_path.empty()) {
       const int raised = RepairForbidden(problem, report, &geometry);
       out.stats.forbidden_repairs += raised;
+      changed = changed || raised > 0;
+    }
+    if (!report.collision_shortfall.empty()) {
+      const int raised = RepairCollision(report, &geometry);
+      out.stats.collision_repairs += raised;
       changed = changed || raised > 0;
     }
     if (!report.violations.empty() && !changed) {

@@ -156,8 +156,8 @@ void SmoothingNlp::AddGeometryRows(RowKind kind, const std::vector<GeometryRowSp
   while (k < rows.size()) {
     std::size_t e = k;
     while (e < rows.size() && rows[e].interval == rows[k].interval) ++e;
-    const double extra =
-        kind == RowKind::kForbidden ? geometry_.ForbiddenExtra(rows[k].interval) : 0.0;
+    const double extra = kind == RowKind::kForbidden ? geometry_.ForbiddenExtra(rows[k].interval)
+                                                     : geometry_.CollisionExtra(rows[k].interval);
     Block& b = blocks_[AddBlock(kind, rows[k].interval, static_cast<int>(e - k),
                                 kind == RowKind::kForbidden, lo + extra, kInfinity)];
     b.aux0 = static_cast<int>(k);

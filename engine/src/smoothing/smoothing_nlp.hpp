@@ -138,6 +138,14 @@ struct SmoothingGeometry {
   [[nodiscard]] double ForbiddenExtra(int interval) const {
     return interval < static_cast<int>(forbidden_extra.size()) ? forbidden_extra[interval] : 0.0;
   }
+  /// Per interval i (index i; empty or missing: 0): extra clearance of the interval's collision
+  /// rows, m, on top of collision_margin. Above 0 where a solve met the margin at the rows'
+  /// samples and a pair came closer between them (the validation samples more densely): the
+  /// collision repair round of SmoothTrajectory.
+  std::vector<double> collision_extra;
+  [[nodiscard]] double CollisionExtra(int interval) const {
+    return interval < static_cast<int>(collision_extra.size()) ? collision_extra[interval] : 0.0;
+  }
 };
 
 /// What a constraint row stands for, independent of its position: linear rows by kind and
@@ -243,7 +251,8 @@ class SmoothingNlp {
   void BuildBlocks();
   void BuildGeometryBlocks();
   void ResizeGeometryScratch();
-  /// Blocks of geometry rows ≥ lo (+ the interval's ForbiddenExtra for kForbidden).
+  /// Blocks of geometry rows ≥ lo (+ the interval's ForbiddenExtra for kForbidden, its
+  /// CollisionExtra for kCollision).
   void AddGeometryRows(RowKind kind, const std::vector<GeometryRowSpec>& rows, double lo);
   /// Appends a block of `rows` rows on interval `interval`'s variables (or only its 6 base
   /// variables) with bounds [lo, hi]; returns its index.

@@ -28,6 +28,9 @@ bool Meets(double v, double limit) { return v <= limit * (1.0 + 1e-9) + 1e-12; }
 
 /// Activation distance beyond the margin within which a found pair becomes an NLP row.
 constexpr double kNearContact = 0.05;  // m
+/// Between the NLP's samples only pairs whose bounding volumes come this near the margin are
+/// computed exactly (the others are farther from it than this, so they meet it).
+constexpr double kBetweenCutoff = 1e-3;  // m
 
 class Collector {
  public:
@@ -110,19 +113,60 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
   std::set<GeometryRowSpec> add_c, add_f;
   const double margin = ps.collision_margin;
 
-  // The TCP tolerance between waypoints, on TcpValidationSamples (the checker's among them).
+  // Collision distances at q (time t of interval i): a pair below the margin is a violation; a
+  // pair without a row in the interval becomes a missing row, and for a pair with one the
+  // shortfall is the interval's collision_shortfall. With `rows`, also a pair within
+  // kNearContact of the margin without a row becomes one. Pairs farther than `cutoff` are not
+  // computed exactly.
+  const auto check_collision = [&](int i, double t, const Q& q, double cutoff, bool rows) {
+    RobotPoints pts;
+    RobotForward(robot, q, &pts);
+    geometry.collision->SignedDistances(pts.X_WB, pts.p_W, cutoff, cdata.get(), dist);
+    const auto& pairs = geometry.collision->Pairs();
+    for (std::size_t p = 0; p < dist.size(); ++p) {
+      const double d = dist[p].distance;
+      const int pi = static_cast<int>(p);
+      if (d < margin * (1.0 - 1e-9) - 1e-12) {
+        std::string detail = robot.bodies[pairs[p].a].name + " vs ";
+        if (pairs[p].kind == PairKind::kSelf)
+          detail += robot.bodies[pairs[p].b].name;
+        else if (pairs[p].kind == PairKind::kGround)
+          detail += "ground";
+        else
+          detail += problem.environment.obstacles[pairs[p].b].id;
+        out.Add(pairs[p].kind == PairKind::kSelf ? "self_collision" : "environment_collision", t, d,
+                margin, detail);
+        if (have_c.count({i, pi}) != 0) {
+          // The pair's row held the margin at its samples (a soft minimum over them): the
+          // shortfall is between them, for the repair round.
+          report.collision_shortfall.resize(static_cast<std::size_t>(n), 0.0);
+          double& worst = report.collision_shortfall[static_cast<std::size_t>(i)];
+          worst = std::max(worst, margin - d);
+        } else {
+          add_c.insert({i, pi});
+        }
+      }
+      if (rows && d < margin + kNearContact && !have_c.count({i, pi})) add_c.insert({i, pi});
+    }
+  };
+  // Between the NLP's samples, on TcpValidationSamples (the checker's among them): the TCP
+  // tolerance, whose rows hold at the NLP's samples only, and the collision distances, whose
+  // rows hold the margin there only (pairs near the margin: cutoff).
   const double tol = ps.smoothing.tcp_tolerance;
-  const int s_tcp = TcpValidationSamples(s_nlp);
-  for (int i = 1; i < n && tol > 0.0; ++i) {
+  const int s_between = TcpValidationSamples(s_nlp);
+  const bool collision_between = geometry.collision != nullptr;
+  for (int i = 1; i < n && (tol > 0.0 || collision_between); ++i) {
     const double t0 = wps[i - 1].t;
     const double dt = wps[i].t - t0;
     double worst = 0.0;
     double worst_t = t0;
-    for (int k = 1; k < s_tcp; ++k) {
-      const double s = static_cast<double>(k) / s_tcp;
+    for (int k = 1; k < s_between; ++k) {
+      const double s = static_cast<double>(k) / s_between;
       const double t = t0 + s * dt;
       Q q;
       nlp.Sample(x, i, t, &q, nullptr, nullptr);
+      if (collision_between) check_collision(i, t, q, margin + kBetweenCutoff, false);
+      if (!(tol > 0.0)) continue;
       const Eigen::Vector3d p_task = (1.0 - s) * wps[i - 1].p + s * wps[i].p;
       const double e = (TcpPose(robot, q).translation() - p_task).norm();
       if (e > worst || std::isnan(e)) {  // a NaN error sticks and fails Meets below
@@ -130,7 +174,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         worst_t = t;
       }
     }
-    if (!Meets(worst, tol)) {
+    if (tol > 0.0 && !Meets(worst, tol)) {
       out.Add("tcp_tolerance", worst_t, worst, tol, "interval " + std::to_string(i));
       report.tcp_excess.resize(static_cast<std::size_t>(n), 0.0);
       report.tcp_excess[static_cast<std::size_t>(i)] = worst / tol;
@@ -161,31 +205,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
           out.Add("joint_acceleration", t, qdd[3 + a], l.a_max, j);
         }
       }
-      if (geometry.collision != nullptr) {
-        RobotPoints pts;
-        RobotForward(robot, q, &pts);
-        geometry.collision->SignedDistances(pts.X_WB, pts.p_W, margin + kNearContact, cdata.get(),
-                                            dist);
-        const auto& pairs = geometry.collision->Pairs();
-        for (std::size_t p = 0; p < dist.size(); ++p) {
-          const double d = dist[p].distance;
-          const int pi = static_cast<int>(p);
-          if (d < margin * (1.0 - 1e-9) - 1e-12) {
-            std::string detail = robot.bodies[pairs[p].a].name + " vs ";
-            if (pairs[p].kind == PairKind::kSelf)
-              detail += robot.bodies[pairs[p].b].name;
-            else if (pairs[p].kind == PairKind::kGround)
-              detail += "ground";
-            else
-              detail += problem.environment.obstacles[pairs[p].b].id;
-            out.Add(pairs[p].kind == PairKind::kSelf ? "self_collision" : "environment_collision",
-                    t, d, margin, detail);
-          }
-          if (d < margin + kNearContact) {
-            if (!have_c.count({i, pi})) add_c.insert({i, pi});
-          }
-        }
-      }
+      if (geometry.collision != nullptr) check_collision(i, t, q, margin + kNearContact, true);
       if (geometry.forbidden != nullptr) {
         const double c = std::cos(q[2]);
         const double sn = std::sin(q[2]);

@@ -1,7 +1,8 @@
 // The smoothing stage's own verdict on its solution (problem.md §6: never report a
 // constraint-breaking trajectory as a success): every §4 constraint and the task on the dense
-// sampling of §6 (samples_per_interval; the TCP tolerance on TcpValidationSamples, at least
-// kTcpValidationFactor times as many and the checker's among them), with the limit rule of
+// sampling of §6 (samples_per_interval; the TCP tolerance and the collision distances also on
+// TcpValidationSamples, at least kTcpValidationFactor times as many and the checker's among
+// them), with the limit rule of
 // problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
 #pragma once
 
@@ -34,6 +35,10 @@ struct ValidationReport {
   std::vector<double> tcp_excess;
   /// The intervals whose exact base path enters a forbidden area (sorted).
   std::vector<int> forbidden_path;
+  /// Per interval (index = interval, 0 unused; empty when none): how far a pair that had a row
+  /// in the interval came inside collision_margin, m (between the row's samples, which it holds
+  /// the margin at), the deepest of them. Pairs without a row are in missing_collision.
+  std::vector<double> collision_shortfall;
 };
 
 /// TCP samples per interval of the validation: at least this many times the NLP's (its rows
