@@ -184,7 +184,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   owb_options options;
   if (owb_options_init(&options, sizeof options) != OWB_STATUS_OK) Die("options", scenario);
   options.threads = 1;
-  options.time_limit_s = 5.0;  // a slower plan is a time_limit or ddp_only outcome, both allowed
+  // A slower plan is a time_limit or ddp_only outcome, both allowed. OWB_FUZZ_TIME_LIMIT=s
+  // changes the 5 s (in the sanitizer build about a quarter of the smoothing runs reach 5 s; a
+  // longer limit explores their later rounds, with a libFuzzer -timeout above it).
+  static const double time_limit = [] {
+    const char* e = std::getenv("OWB_FUZZ_TIME_LIMIT");
+    const double v = e != nullptr ? std::strtod(e, nullptr) : 0.0;
+    return v > 0.0 ? v : 5.0;
+  }();
+  options.time_limit_s = time_limit;
   owb_result* result = nullptr;
   const int solved = owb_solve(problem, &options, &result);
   owb_problem_destroy(problem);
