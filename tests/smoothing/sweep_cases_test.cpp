@@ -9,7 +9,9 @@
 // - the forbidden repair round raises an interval's forbidden clearance where the exact base
 //   path entered an area between the rows' samples;
 // - the collision repair round raises an interval's collision margin where a pair came inside it
-//   between the rows' samples.
+//   between the rows' samples;
+// - the denser restart solves again at 10 samples per interval when fewer left the TCP or a
+//   collision pair broken between them.
 #include <gtest/gtest.h>
 
 #include <initializer_list>
@@ -287,6 +289,22 @@ TEST(SweepCases, TcpValidatedOnTheCheckersSamples) {
 TEST(CollisionRepair, APairInsideTheMarginBetweenTheSamplesIsRepaired) {
   const SmoothingOutcome out = SmoothSweepCase("chassis_between_samples.json");
   EXPECT_GE(out.stats.collision_repairs, 1);
+}
+
+// A fuzzed scenario (fuzz_capi_solve corpus with smoothing turned on, 2026-12-24): 2 samples per
+// interval and a 5 mm TCP tolerance. The TCP rows sit at mid-interval only; the solution left the
+// tolerance at s = 0.3 of interval 3 (5.2 mm), tightening that interval's rows (the TCP repair
+// round) did not mend it, and the plan was ddp_only. The denser restart solves it again at
+// kDenseRestartSamples per interval; the result passes the checker (SmoothSweepCase) and the
+// message says what happened at 2 samples.
+TEST(DenseRestart, TcpBetweenTwoSamplesIsSolvedAtTenSamples) {
+  const SmoothingOutcome out = SmoothSweepCase("tcp_dense_restart.json");
+  const std::string& m = out.smoothed.solver.message;
+  EXPECT_NE(m.find("at 2 samples per interval: smoothed trajectory fails validation: "
+                   "tcp_tolerance"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("; solved at 10 samples per interval"), std::string::npos) << m;
 }
 
 }  // namespace

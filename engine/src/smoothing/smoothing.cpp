@@ -405,6 +405,12 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.smoothed.solver.message =
         history + "smoothed trajectory fails validation: " + ViolationPhrase(v);
     const double penalty = nlp->Penalty(x.data());
+    out.failed_between_samples =
+        penalty <= kTcpRepairPenalty &&
+        std::all_of(out.violations.begin(), out.violations.end(), [](const Violation& w) {
+          return w.constraint == "tcp_tolerance" || w.constraint == "self_collision" ||
+                 w.constraint == "environment_collision";
+        });
     if (v.constraint == "tcp_tolerance" && penalty > 0.0) {
       // Converged with slack left in the elastic rows: no trajectory of this class (one cubic
       // per interval and joint) near the seed keeps the TCP within the tolerance.
@@ -458,8 +464,13 @@ int NewtonStartIterations(int max_iter, int waypoints) {
   return std::min(max_iter, std::max(kNewtonMinIterations, kNewtonWork / std::max(1, waypoints)));
 }
 
-SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
-                                  const SmoothingControls& controls) {
+namespace {
+
+// SmoothTrajectory at the problem's samples per interval; `most_progress` is the largest
+// fraction reported so far (the caller's progress never goes back, over the restarts too).
+SmoothingOutcome SmoothAtSamples(const Problem& problem, const DdpResult& seed,
+                                 const SmoothingControls& controls, double* most_progress_ptr) {
+  double& most_progress = *most_progress_ptr;
   const Clock::time_point start = Clock::now();
   SmoothingOutcome out;
   const auto finish = [&]() -> SmoothingOutcome {
@@ -497,7 +508,6 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // Each round (and the second start) counts its iterations from 0: report the largest
   // fraction so far, so that the caller's progress never goes back (one value for every copy of
   // the options).
-  double most_progress = 0.0;
   if (controls.progress) {
     opt.progress = [&progress = controls.progress, &most_progress](double f) {
       most_progress = std::max(most_progress, f);
@@ -599,6 +609,59 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     restart(opt_s, "limited-memory restart with the initial matrix scaled by yᵀy/sᵀy");
   }
   return finish();
+}
+
+}  // namespace
+
+SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
+                                  const SmoothingControls& controls) {
+  const Clock::time_point start = Clock::now();
+  double most_progress = 0.0;
+  SmoothingOutcome out = SmoothAtSamples(problem, seed, controls, &most_progress);
+  const int samples = problem.planner.smoothing.samples_per_interval;
+  if (!out.failed_between_samples || samples >= kDenseRestartSamples) return out;
+  // The denser restart: the rows held the TCP tolerance and the collision margin at their few
+  // samples, the trajectory broke them between those, and the repair rounds did not mend it
+  // (at 2 samples per interval the TCP rows sit at mid-interval only). Found on the owb_solve
+  // fuzzer's corpus: 21 of 173 such plans smooth at 10 samples (docs/smoothing.md).
+  Problem dense = problem;
+  dense.planner.smoothing.samples_per_interval = kDenseRestartSamples;
+  SmoothingControls dense_controls = controls;
+  dense_controls.time_limit_s = std::max(
+      0.0, controls.time_limit_s - std::chrono::duration<double>(Clock::now() - start).count());
+  SmoothingOutcome other = SmoothAtSamples(dense, seed, dense_controls, &most_progress);
+  const std::string why =
+      "at " + std::to_string(samples) + " samples per interval: " + out.smoothed.solver.message;
+  // The counts and times of both attempts; the sizes are those of the outcome kept.
+  const auto add_stats = [start](const SmoothingStats& from, SmoothingStats* to) {
+    to->iterations += from.iterations;
+    to->rounds += from.rounds;
+    to->time_solver_s += from.time_solver_s;
+    to->time_evaluations_s += from.time_evaluations_s;
+    to->evaluations += from.evaluations;
+    to->forbidden_repairs += from.forbidden_repairs;
+    to->collision_repairs += from.collision_repairs;
+    to->time_total_s = std::chrono::duration<double>(Clock::now() - start).count();
+    to->time_per_iteration_s = to->iterations > 0 ? to->time_solver_s / to->iterations : 0.0;
+  };
+  if (other.success) {
+    add_stats(out.stats, &other.stats);
+    other.smoothed.solver.iterations = other.stats.iterations;
+    other.smoothed.solver.message =
+        why + "; solved at " + std::to_string(kDenseRestartSamples) + " samples per interval" +
+        (other.smoothed.solver.message.empty() ? "" : " (" + other.smoothed.solver.message + ")");
+    return other;
+  }
+  out.cancelled = other.cancelled;
+  out.time_limit = other.time_limit;
+  add_stats(other.stats, &out.stats);
+  out.smoothed.solver.iterations = out.stats.iterations;
+  out.smoothed.solver.message +=
+      "; at " + std::to_string(kDenseRestartSamples) +
+      " samples per interval it did not succeed either: " +
+      (other.smoothed.solver.message.empty() ? other.smoothed.solver.status
+                                             : other.smoothed.solver.message);
+  return out;
 }
 
 }  // namespace owb

@@ -64,8 +64,16 @@ struct SmoothingOutcome {
   bool lost_to_seed = false;
   /// A rover body shaded the target and the shadow fallback ran (rover planes, fixed end).
   bool shadow_fallback = false;
+  /// Converged, but the validation found the TCP tolerance (with no slack left in the elastic
+  /// rows) or a collision pair broken between the rows' samples, and nothing else: then, below
+  /// kDenseRestartSamples samples per interval, the stage solves once more at that density.
+  bool failed_between_samples = false;
   SmoothingStats stats;
 };
+
+/// The samples per interval of the denser restart (problem.md §6: at least 10 samples per
+/// interval; the option allows fewer).
+inline constexpr int kDenseRestartSamples = 10;
 
 /// The Newton start's iteration cap (docs/smoothing.md, "Newton start"): min(max_iter,
 /// max(20, 1500 / waypoints)). Deterministic, unlike a time budget; the finite-difference
@@ -73,7 +81,10 @@ struct SmoothingOutcome {
 int NewtonStartIterations(int max_iter, int waypoints);
 
 /// Smooths the DDP solution `seed` (one q per waypoint, unwrapped or not, with its base_motion
-/// kinds). Never throws for infeasibility or limits: they are in the outcome.
+/// kinds). Never throws for infeasibility or limits: they are in the outcome. With fewer than
+/// kDenseRestartSamples samples per interval, an outcome that failed_between_samples is solved
+/// once more with kDenseRestartSamples (the denser restart, docs/smoothing.md), and that result
+/// is kept when it succeeds.
 SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
                                   const SmoothingControls& controls = {});
 
