@@ -289,6 +289,9 @@ TEST(SweepCases, TcpValidatedOnTheCheckersSamples) {
 TEST(CollisionRepair, APairInsideTheMarginBetweenTheSamplesIsRepaired) {
   const SmoothingOutcome out = SmoothSweepCase("chassis_between_samples.json");
   EXPECT_GE(out.stats.collision_repairs, 1);
+  // Repaired at the scenario's 2 samples per interval, not by the denser restart.
+  EXPECT_EQ(out.smoothed.solver.message.find("samples per interval"), std::string::npos)
+      << out.smoothed.solver.message;
 }
 
 // A fuzzed scenario (fuzz_capi_solve corpus with smoothing turned on, 2026-12-24): 2 samples per

@@ -41,6 +41,8 @@ constexpr double kForbiddenRepairMax = 0.03;
 // The collision repair round (RepairCollision): the smallest extra margin, m, and the largest.
 constexpr double kCollisionRepairStep = 1e-4;
 constexpr double kCollisionRepairMax = 0.03;
+// The denser restart runs only with at least this much of the time limit left, s.
+constexpr double kDenseRestartMinSeconds = 0.1;
 // The Newton start's iteration cap, NewtonStartIterations: kNewtonWork / N (a finite-difference
 // Hessian costs up to about 7 ms per waypoint on this machine, so about 10 s whatever N), at
 // least kNewtonMinIterations, at most the scenario's max_iter.
@@ -230,22 +232,20 @@ int RepairForbidden(const Problem& problem, const ValidationReport& report,
 }
 
 // The collision repair round: the rows hold the margin at their samples (a soft minimum over
-// them), but a pair can come closer between two samples. Each interval where the validation found
-// a pair with a row inside the margin gets its rows' margin raised: by twice the shortfall and
-// at least kCollisionRepairStep, at least ×3 the previous extra, never beyond
-// kCollisionRepairMax. Returns how many intervals were raised.
+// them), but a pair can come closer between two samples. Each row whose pair the validation found
+// inside the margin gets its margin raised: by twice the shortfall and at least
+// kCollisionRepairStep, at least ×3 the previous extra, never beyond kCollisionRepairMax.
+// Returns how many rows were raised.
 int RepairCollision(const ValidationReport& report, SmoothingGeometry* geometry) {
   int changed = 0;
-  for (std::size_t i = 1; i < report.collision_shortfall.size(); ++i) {
-    const double shortfall = report.collision_shortfall[i];
+  for (const auto& [row, shortfall] : report.collision_shortfall) {
     if (!(shortfall > 0.0)) continue;
-    const double extra = geometry->CollisionExtra(static_cast<int>(i));
+    const double extra = geometry->CollisionExtra(row);
     const double next =
         std::min(kCollisionRepairMax,
                  std::max({kCollisionRepairStep, 3.0 * extra, extra + 2.0 * shortfall}));
     if (!(next > extra)) continue;  // already at the largest
-    if (geometry->collision_extra.size() <= i) geometry->collision_extra.resize(i + 1, 0.0);
-    geometry->collision_extra[i] = next;
+    geometry->collision_extra[row] = next;
     ++changed;
   }
   return changed;
@@ -619,16 +619,22 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   double most_progress = 0.0;
   SmoothingOutcome out = SmoothAtSamples(problem, seed, controls, &most_progress);
   const int samples = problem.planner.smoothing.samples_per_interval;
-  if (!out.failed_between_samples || samples >= kDenseRestartSamples) return out;
+  const double remaining =
+      controls.time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
+  const bool cancelled = controls.cancel != nullptr && controls.cancel->load();
+  if (!out.failed_between_samples || samples >= kDenseRestartSamples || cancelled ||
+      remaining < kDenseRestartMinSeconds) {
+    return out;
+  }
   // The denser restart: the rows held the TCP tolerance and the collision margin at their few
   // samples, the trajectory broke them between those, and the repair rounds did not mend it
   // (at 2 samples per interval the TCP rows sit at mid-interval only). Found on the owb_solve
-  // fuzzer's corpus: 21 of 173 such plans smooth at 10 samples (docs/smoothing.md).
+  // fuzzer's corpus: 21 of its 312 ddp_only plans smooth so (docs/smoothing.md). Not when too
+  // little of the time limit is left: the first attempt's message then stands.
   Problem dense = problem;
   dense.planner.smoothing.samples_per_interval = kDenseRestartSamples;
   SmoothingControls dense_controls = controls;
-  dense_controls.time_limit_s = std::max(
-      0.0, controls.time_limit_s - std::chrono::duration<double>(Clock::now() - start).count());
+  dense_controls.time_limit_s = remaining;
   SmoothingOutcome other = SmoothAtSamples(dense, seed, dense_controls, &most_progress);
   const std::string why =
       "at " + std::to_string(samples) + " samples per interval: " + out.smoothed.solver.message;

@@ -64,8 +64,9 @@ struct SmoothingOutcome {
   bool lost_to_seed = false;
   /// A rover body shaded the target and the shadow fallback ran (rover planes, fixed end).
   bool shadow_fallback = false;
-  /// Converged, but the validation found the TCP tolerance (with no slack left in the elastic
-  /// rows) or a collision pair broken between the rows' samples, and nothing else: then, below
+  /// Converged, but the validation found only the TCP tolerance broken (with no slack left in
+  /// the elastic rows; at the rows' samples it holds) or collision pairs inside the margin
+  /// (between the rows' samples, or pairs without a row when the rounds ran out): then, below
   /// kDenseRestartSamples samples per interval, the stage solves once more at that density.
   bool failed_between_samples = false;
   SmoothingStats stats;

@@ -156,11 +156,16 @@ void SmoothingNlp::AddGeometryRows(RowKind kind, const std::vector<GeometryRowSp
   while (k < rows.size()) {
     std::size_t e = k;
     while (e < rows.size() && rows[e].interval == rows[k].interval) ++e;
-    const double extra = kind == RowKind::kForbidden ? geometry_.ForbiddenExtra(rows[k].interval)
-                                                     : geometry_.CollisionExtra(rows[k].interval);
+    const double extra =
+        kind == RowKind::kForbidden ? geometry_.ForbiddenExtra(rows[k].interval) : 0.0;
     Block& b = blocks_[AddBlock(kind, rows[k].interval, static_cast<int>(e - k),
                                 kind == RowKind::kForbidden, lo + extra, kInfinity)];
     b.aux0 = static_cast<int>(k);
+    if (kind == RowKind::kCollision) {
+      for (std::size_t r = k; r < e; ++r) {
+        g_l_[static_cast<std::size_t>(b.row0) + (r - k)] += geometry_.CollisionExtra(rows[r]);
+      }
+    }
     k = e;
   }
 }

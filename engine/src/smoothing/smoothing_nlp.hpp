@@ -33,6 +33,7 @@
 
 #include <compare>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -138,13 +139,14 @@ struct SmoothingGeometry {
   [[nodiscard]] double ForbiddenExtra(int interval) const {
     return interval < static_cast<int>(forbidden_extra.size()) ? forbidden_extra[interval] : 0.0;
   }
-  /// Per interval i (index i; empty or missing: 0): extra clearance of the interval's collision
-  /// rows, m, on top of collision_margin. Above 0 where a solve met the margin at the rows'
-  /// samples and a pair came closer between them (the validation samples more densely): the
-  /// collision repair round of SmoothTrajectory.
-  std::vector<double> collision_extra;
-  [[nodiscard]] double CollisionExtra(int interval) const {
-    return interval < static_cast<int>(collision_extra.size()) ? collision_extra[interval] : 0.0;
+  /// Per collision row (interval, pair; missing: 0): extra margin, m, on top of
+  /// collision_margin. Above 0 where a solve met the margin at the row's samples and the pair
+  /// came closer between them (the validation samples more densely): the collision repair round
+  /// of SmoothTrajectory.
+  std::map<GeometryRowSpec, double> collision_extra;
+  [[nodiscard]] double CollisionExtra(const GeometryRowSpec& row) const {
+    const auto it = collision_extra.find(row);
+    return it == collision_extra.end() ? 0.0 : it->second;
   }
 };
 
@@ -251,7 +253,7 @@ class SmoothingNlp {
   void BuildBlocks();
   void BuildGeometryBlocks();
   void ResizeGeometryScratch();
-  /// Blocks of geometry rows ≥ lo (+ the interval's ForbiddenExtra for kForbidden, its
+  /// Blocks of geometry rows ≥ lo (+ the interval's ForbiddenExtra for kForbidden, each row's
   /// CollisionExtra for kCollision).
   void AddGeometryRows(RowKind kind, const std::vector<GeometryRowSpec>& rows, double lo);
   /// Appends a block of `rows` rows on interval `interval`'s variables (or only its 6 base

@@ -115,9 +115,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
 
   // Collision distances at q (time t of interval i): a pair below the margin is a violation; a
   // pair without a row in the interval becomes a missing row, and for a pair with one the
-  // shortfall is the interval's collision_shortfall. With `rows`, also a pair within
-  // kNearContact of the margin without a row becomes one. Pairs farther than `cutoff` are not
-  // computed exactly.
+  // shortfall is its row's collision_shortfall. With `rows`, also a pair within kNearContact of
+  // the margin without a row becomes one. Pairs farther than `cutoff` are not computed exactly.
   const auto check_collision = [&](int i, double t, const Q& q, double cutoff, bool rows) {
     RobotPoints pts;
     RobotForward(robot, q, &pts);
@@ -126,7 +125,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
     for (std::size_t p = 0; p < dist.size(); ++p) {
       const double d = dist[p].distance;
       const int pi = static_cast<int>(p);
-      if (d < margin * (1.0 - 1e-9) - 1e-12) {
+      if (!(d >= margin * (1.0 - 1e-9) - 1e-12)) {  // NaN too
         std::string detail = robot.bodies[pairs[p].a].name + " vs ";
         if (pairs[p].kind == PairKind::kSelf)
           detail += robot.bodies[pairs[p].b].name;
@@ -139,9 +138,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         if (have_c.count({i, pi}) != 0) {
           // The pair's row held the margin at its samples (a soft minimum over them): the
           // shortfall is between them, for the repair round.
-          report.collision_shortfall.resize(static_cast<std::size_t>(n), 0.0);
-          double& worst = report.collision_shortfall[static_cast<std::size_t>(i)];
-          worst = std::max(worst, margin - d);
+          double& worst = report.collision_shortfall[{i, pi}];
+          worst = std::max(worst, std::isnan(d) ? margin : margin - d);
         } else {
           add_c.insert({i, pi});
         }
@@ -149,13 +147,10 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       if (rows && d < margin + kNearContact && !have_c.count({i, pi})) add_c.insert({i, pi});
     }
   };
-  // Between the NLP's samples, on TcpValidationSamples (the checker's among them): the TCP
-  // tolerance, whose rows hold at the NLP's samples only, and the collision distances, whose
-  // rows hold the margin there only (pairs near the margin: cutoff).
+  // The TCP tolerance between waypoints, on TcpValidationSamples (the checker's among them).
   const double tol = ps.smoothing.tcp_tolerance;
   const int s_between = TcpValidationSamples(s_nlp);
-  const bool collision_between = geometry.collision != nullptr;
-  for (int i = 1; i < n && (tol > 0.0 || collision_between); ++i) {
+  for (int i = 1; i < n && tol > 0.0; ++i) {
     const double t0 = wps[i - 1].t;
     const double dt = wps[i].t - t0;
     double worst = 0.0;
@@ -165,8 +160,6 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       const double t = t0 + s * dt;
       Q q;
       nlp.Sample(x, i, t, &q, nullptr, nullptr);
-      if (collision_between) check_collision(i, t, q, margin + kBetweenCutoff, false);
-      if (!(tol > 0.0)) continue;
       const Eigen::Vector3d p_task = (1.0 - s) * wps[i - 1].p + s * wps[i].p;
       const double e = (TcpPose(robot, q).translation() - p_task).norm();
       if (e > worst || std::isnan(e)) {  // a NaN error sticks and fails Meets below
@@ -174,7 +167,7 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         worst_t = t;
       }
     }
-    if (tol > 0.0 && !Meets(worst, tol)) {
+    if (!Meets(worst, tol)) {
       out.Add("tcp_tolerance", worst_t, worst, tol, "interval " + std::to_string(i));
       report.tcp_excess.resize(static_cast<std::size_t>(n), 0.0);
       report.tcp_excess[static_cast<std::size_t>(i)] = worst / tol;
@@ -261,6 +254,19 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         out.Add("forbidden_area", wps[i].t, 0.0, 0.0, iv + ": the base path enters an area");
         report.forbidden_path.push_back(i);
       }
+    }
+  }
+  // The collision distances between the NLP's samples, on the same samples as the TCP (the
+  // checker's among them): the rows hold the margin at the NLP's samples only. Only the pairs
+  // whose bounding volumes come within kBetweenCutoff of the margin are computed exactly.
+  for (int i = 1; i < n && geometry.collision != nullptr; ++i) {
+    const double t0 = wps[i - 1].t;
+    const double dt = wps[i].t - t0;
+    for (int k = 1; k < s_between; ++k) {
+      const double t = t0 + static_cast<double>(k) / s_between * dt;
+      Q q;
+      nlp.Sample(x, i, t, &q, nullptr, nullptr);
+      check_collision(i, t, q, margin + kBetweenCutoff, false);
     }
   }
   if (problem.task.start_base || problem.task.goal_base) {

@@ -6,6 +6,7 @@
 // problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,10 @@ struct ValidationReport {
   std::vector<double> tcp_excess;
   /// The intervals whose exact base path enters a forbidden area (sorted).
   std::vector<int> forbidden_path;
-  /// Per interval (index = interval, 0 unused; empty when none): how far a pair that had a row
-  /// in the interval came inside collision_margin, m (between the row's samples, which it holds
-  /// the margin at), the deepest of them. Pairs without a row are in missing_collision.
-  std::vector<double> collision_shortfall;
+  /// Per collision row (interval, pair) that the NLP had: how far the pair came inside
+  /// collision_margin, m, the deepest (between the row's samples, since the row holds the margin
+  /// at those up to Ipopt's tolerance). Pairs without a row are in missing_collision.
+  std::map<GeometryRowSpec, double> collision_shortfall;
 };
 
 /// TCP samples per interval of the validation: at least this many times the NLP's (its rows
