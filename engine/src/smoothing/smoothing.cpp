@@ -451,6 +451,8 @@ bool AnotherStart(const Problem& problem, const DdpResult& seed, const Smoothing
   out->stats = other.stats;
   out->cancelled = other.cancelled;
   out->time_limit = other.time_limit;
+  // Either start converging with only between-samples violations asks for the denser restart.
+  out->failed_between_samples = out->failed_between_samples || other.failed_between_samples;
   out->smoothed.solver.iterations = other.stats.iterations;
   out->smoothed.solver.message +=
       fails + (other.smoothed.solver.message.empty() ? other.smoothed.solver.status
@@ -629,7 +631,7 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   // The denser restart: the rows held the TCP tolerance and the collision margin at their few
   // samples, the trajectory broke them between those, and the repair rounds did not mend it
   // (at 2 samples per interval the TCP rows sit at mid-interval only). Found on the owb_solve
-  // fuzzer's corpus: 21 of its 312 ddp_only plans smooth so (docs/smoothing.md). Not when too
+  // fuzzer's corpus: 27 of its 312 ddp_only plans smooth so (docs/smoothing.md). Not when too
   // little of the time limit is left: the first attempt's message then stands.
   Problem dense = problem;
   dense.planner.smoothing.samples_per_interval = kDenseRestartSamples;

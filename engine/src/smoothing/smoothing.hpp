@@ -64,10 +64,11 @@ struct SmoothingOutcome {
   bool lost_to_seed = false;
   /// A rover body shaded the target and the shadow fallback ran (rover planes, fixed end).
   bool shadow_fallback = false;
-  /// Converged, but the validation found only the TCP tolerance broken (with no slack left in
-  /// the elastic rows; at the rows' samples it holds) or collision pairs inside the margin
-  /// (between the rows' samples, or pairs without a row when the rounds ran out): then, below
-  /// kDenseRestartSamples samples per interval, the stage solves once more at that density.
+  /// A start (the first, or a restart after it) converged, but the validation found only the
+  /// TCP tolerance broken (with no slack left in the elastic rows; at the rows' samples it
+  /// holds) or collision pairs inside the margin (between the rows' samples, or pairs without a
+  /// row when the rounds ran out): then, below kDenseRestartSamples samples per interval, the
+  /// stage solves once more at that density.
   bool failed_between_samples = false;
   SmoothingStats stats;
 };
