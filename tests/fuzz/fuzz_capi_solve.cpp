@@ -145,6 +145,14 @@ std::string MakeScenario(FuzzedDataProvider* in) {
   return j.dump();
 }
 
+// Writes `text` to the file `path` (replay aids; a file that cannot be opened is skipped).
+void WriteText(const std::string& path, const std::string& text) {
+  if (std::FILE* f = std::fopen(path.c_str(), "w")) {
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+  }
+}
+
 // One cost of the result; false when that trajectory is absent.
 bool CostOf(const owb_result* r, int kind, owb_cost* c) {
   return owb_result_cost(r, kind, c) == OWB_STATUS_OK;
@@ -156,22 +164,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   const std::string scenario = MakeScenario(&in);
   // OWB_FUZZ_SCENARIO_OUT=file: the scenario of the (last) input, for `optiwb plan` and `check`.
-  if (const char* out = std::getenv("OWB_FUZZ_SCENARIO_OUT")) {
-    if (std::FILE* f = std::fopen(out, "w")) {
-      std::fputs(scenario.c_str(), f);
-      std::fclose(f);
-    }
-  }
+  if (const char* out = std::getenv("OWB_FUZZ_SCENARIO_OUT")) WriteText(out, scenario);
   // OWB_FUZZ_SCENARIO_DIR=dir: write each input's scenario to dir/scenario_<n>.json (n counts the
   // inputs of the run from 0) and plan nothing: a corpus turned into scenarios for `optiwb plan`
   // in a build without sanitizers (docs/reliability.md).
   if (const char* dir = std::getenv("OWB_FUZZ_SCENARIO_DIR")) {
     static int written = 0;
-    const std::string path = std::string(dir) + "/scenario_" + std::to_string(written++) + ".json";
-    if (std::FILE* f = std::fopen(path.c_str(), "w")) {
-      std::fputs(scenario.c_str(), f);
-      std::fclose(f);
-    }
+    WriteText(std::string(dir) + "/scenario_" + std::to_string(written++) + ".json", scenario);
     return 0;
   }
   owb_problem* problem = nullptr;

@@ -42,8 +42,8 @@ struct SmoothingStats {
   /// Intervals whose forbidden clearance a repair round raised (the exact base path entered an
   /// area between the rows' samples), counted once per raise.
   int forbidden_repairs = 0;
-  /// Intervals whose collision margin a repair round raised (a pair came inside the margin
-  /// between the rows' samples), counted once per raise.
+  /// Collision rows (interval, pair) whose margin a repair round raised (the pair came inside
+  /// the margin between the rows' samples), counted once per raise.
   int collision_repairs = 0;
   int variables = 0;
   int constraints = 0;

@@ -76,7 +76,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
   const int s_nlp = nlp.SamplesPerInterval();
   // The NLP's dense sampling (problem.md §6: samples_per_interval): the convex-hull bounds make
   // joint positions, velocities and accelerations hold for all t; the geometry and the TCP
-  // tolerance are required on these samples.
+  // tolerance are required on these samples, and are also checked on TcpValidationSamples (the
+  // rows hold them at the NLP's samples only).
   const int s_dense = s_nlp;
   const BaseMotion motion = ps.base_motion;
 

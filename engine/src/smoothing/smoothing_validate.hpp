@@ -2,8 +2,8 @@
 // constraint-breaking trajectory as a success): every §4 constraint and the task on the dense
 // sampling of §6 (samples_per_interval; the TCP tolerance and the collision distances also on
 // TcpValidationSamples, at least kTcpValidationFactor times as many and the checker's among
-// them), with the limit rule of
-// problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities to 1e-6.
+// them), with the limit rule of problem.md (v ≤ L·(1 + 1e-9) + 1e-12); the waypoint equalities
+// to 1e-6.
 #pragma once
 
 #include <map>
