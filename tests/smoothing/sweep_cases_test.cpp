@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <set>
 #include <string>
 
 #include "check/checker.hpp"
@@ -277,6 +278,30 @@ TEST(SweepCases, TcpValidatedOnTheCheckersSamples) {
   EXPECT_EQ(TcpValidationSamples(10), 40);
   const SmoothingOutcome out = SmoothSweepCase("tcp_checker_samples.json");
   EXPECT_TRUE(out.success);
+}
+
+// Random sweep --wide seed 3064 (2026-12-24): turn_in_place with rolling off (a holonomic base)
+// and v_max 0.15 m/s. The DDP's interval 4 moves and turns at once (kind arc, 0.21 m and 0.39 rad
+// in 1.5 s); the stage gave speed rows to translations only, so its optimum drove that interval
+// at 0.157 m/s, the validation rejected it and the plan was ddp_only. Every interval that moves
+// now has its speed row.
+TEST(SweepCases, HolonomicArcIntervalKeepsTheBaseSpeed) {
+  Problem p;
+  const DdpOutcome ddp = LoadSweepCase("holonomic_arc_speed.json", &p);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
+  ASSERT_FALSE(p.planner.constraints.rolling);
+  const SmoothingNlp nlp(p, ddp.result);
+  std::set<int> arcs;
+  for (int i = 1; i < nlp.WaypointCount(); ++i) {
+    if (nlp.IntervalKind(i) == BaseMotionKind::kArc) arcs.insert(i);
+  }
+  ASSERT_FALSE(arcs.empty()) << "the scenario no longer has an interval that moves and turns";
+  std::set<int> speed_rows;
+  for (const RowKey& k : nlp.RowKeys()) {
+    if (k.kind == RowKind::kBaseSpeed) speed_rows.insert(k.a);
+  }
+  for (int i : arcs) EXPECT_EQ(speed_rows.count(i), 1U) << "no base speed row on interval " << i;
+  SmoothSweepCase("holonomic_arc_speed.json");
 }
 
 // A fuzzed scenario (fuzz_capi_solve corpus, 2026-12-24): samples_per_interval 2, collision

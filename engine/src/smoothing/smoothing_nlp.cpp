@@ -337,7 +337,11 @@ void SmoothingNlp::BuildBlocks() {
         AddBlock(RowKind::kForward, i, 1, true, both_fixed ? 0.0 : kGeometrySafety, kInfinity);
       }
     }
-    if (moves && ps.constraints.base_limits) {
+    // Every interval whose base moves has a speed row: with rolling off, turn_in_place's
+    // intervals that move and turn at once (kind arc) too (random sweep --wide seed 3064: the
+    // row was missing there, and the validation found 0.157 m/s against 0.15).
+    const bool displaces = moves || kinds_[i] == BaseMotionKind::kArc;
+    if (displaces && ps.constraints.base_limits) {
       const double len = problem_.robot.base.v_max * (times[i] - times[i - 1]);
       AddBlock(RowKind::kBaseSpeed, i, 1, true, -kInfinity, Shrunk(Shrunk(len * len)));
     }
