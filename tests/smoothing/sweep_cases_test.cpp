@@ -17,6 +17,7 @@
 #include <initializer_list>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "check/checker.hpp"
 #include "ddp/ddp_solver.hpp"
@@ -47,10 +48,11 @@ DdpOutcome LoadSweepCase(const std::string& file, Problem* p) {
 
 // That case smoothed; the outcome must succeed, cost less than the seed and pass the
 // independent checker.
-SmoothingOutcome SmoothSweepCase(const std::string& file) {
+SmoothingOutcome SmoothSweepCase(const std::string& file,
+                                 const SmoothingControls& controls = test::TestControls()) {
   Problem p;
   const DdpOutcome ddp = LoadSweepCase(file, &p);
-  SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
+  SmoothingOutcome out = SmoothTrajectory(p, ddp.result, controls);
   EXPECT_TRUE(out.success) << out.smoothed.solver.status << ": " << out.smoothed.solver.message;
   if (!out.success) return out;
   EXPECT_LT(out.smoothed.cost_continuous.total, out.seed_cost.total);
@@ -326,7 +328,26 @@ TEST(CollisionRepair, APairInsideTheMarginBetweenTheSamplesIsRepaired) {
 // kDenseRestartSamples per interval; the result passes the checker (SmoothSweepCase) and the
 // message says what happened at 2 samples.
 TEST(DenseRestart, TcpBetweenTwoSamplesIsSolvedAtTenSamples) {
-  const SmoothingOutcome out = SmoothSweepCase("tcp_dense_restart.json");
+  SmoothingControls controls = test::TestControls();
+  std::vector<double> reported;
+  controls.progress = [&reported](double f) {
+    reported.push_back(f);
+    return true;
+  };
+  const SmoothingOutcome out = SmoothSweepCase("tcp_dense_restart.json", controls);
+  // The progress never goes back, and the restart moves it over what the first attempt left
+  // of the bar (2026-12-24: 47 iterations at 2 samples, reaching 0.313 of it, then one rise per
+  // restart iteration: 162 rises over 178 iterations; before, the bar stayed at 0.313 until the
+  // restart passed its 47th iteration: 115 rises).
+  int rises = 0;
+  for (std::size_t i = 1; i < reported.size(); ++i) {
+    EXPECT_GE(reported[i], reported[i - 1]) << "progress went back at report " << i;
+    rises += reported[i] > reported[i - 1] ? 1 : 0;
+  }
+  ASSERT_FALSE(reported.empty());
+  EXPECT_LE(reported.back(), 1.0);
+  EXPECT_GE(rises, 3 * out.stats.iterations / 4)
+      << rises << " rises over " << out.stats.iterations << " iterations";
   const std::string& m = out.smoothed.solver.message;
   EXPECT_NE(m.find("at 2 samples per interval: smoothed trajectory fails validation: "
                    "tcp_tolerance"),

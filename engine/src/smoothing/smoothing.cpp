@@ -468,10 +468,13 @@ int NewtonStartIterations(int max_iter, int waypoints) {
 
 namespace {
 
-// SmoothTrajectory at the problem's samples per interval; `most_progress` is the largest
+// SmoothTrajectory at the problem's samples per interval. Its Ipopt runs' fractions f are
+// reported as progress_from + (1 - progress_from)·f, so that an attempt after another (the
+// denser restart) moves the bar over what is left of it; `most_progress` is the largest
 // fraction reported so far (the caller's progress never goes back, over the restarts too).
 SmoothingOutcome SmoothAtSamples(const Problem& problem, const DdpResult& seed,
-                                 const SmoothingControls& controls, double* most_progress_ptr) {
+                                 const SmoothingControls& controls, double progress_from,
+                                 double* most_progress_ptr) {
   double& most_progress = *most_progress_ptr;
   const Clock::time_point start = Clock::now();
   SmoothingOutcome out;
@@ -511,8 +514,8 @@ SmoothingOutcome SmoothAtSamples(const Problem& problem, const DdpResult& seed,
   // fraction so far, so that the caller's progress never goes back (one value for every copy of
   // the options).
   if (controls.progress) {
-    opt.progress = [&progress = controls.progress, &most_progress](double f) {
-      most_progress = std::max(most_progress, f);
+    opt.progress = [&progress = controls.progress, &most_progress, progress_from](double f) {
+      most_progress = std::max(most_progress, progress_from + (1.0 - progress_from) * f);
       return progress(most_progress);
     };
   }
@@ -619,7 +622,7 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
                                   const SmoothingControls& controls) {
   const Clock::time_point start = Clock::now();
   double most_progress = 0.0;
-  SmoothingOutcome out = SmoothAtSamples(problem, seed, controls, &most_progress);
+  SmoothingOutcome out = SmoothAtSamples(problem, seed, controls, 0.0, &most_progress);
   const int samples = problem.planner.smoothing.samples_per_interval;
   const double remaining =
       controls.time_limit_s - std::chrono::duration<double>(Clock::now() - start).count();
@@ -637,7 +640,9 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
   dense.planner.smoothing.samples_per_interval = kDenseRestartSamples;
   SmoothingControls dense_controls = controls;
   dense_controls.time_limit_s = remaining;
-  SmoothingOutcome other = SmoothAtSamples(dense, seed, dense_controls, &most_progress);
+  // Its progress runs over what the first attempt left of the bar.
+  SmoothingOutcome other =
+      SmoothAtSamples(dense, seed, dense_controls, most_progress, &most_progress);
   const std::string why =
       "at " + std::to_string(samples) + " samples per interval: " + out.smoothed.solver.message;
   // The counts and times of both attempts; the sizes are those of the outcome kept.
