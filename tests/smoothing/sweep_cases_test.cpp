@@ -306,6 +306,27 @@ TEST(SweepCases, HolonomicArcIntervalKeepsTheBaseSpeed) {
   SmoothSweepCase("holonomic_arc_speed.json");
 }
 
+// Random sweep --wide seed 3030 (2026-12-24): `arc` on a coarse lattice. No row watched the
+// chassis against the cylinder o0 (far from the seed); round 0 drove the chassis 0.318 m into it,
+// and round 1, warm from there with the pair's rows, stalled in restoration; the scaled restart
+// failed too (ddp_only). A warm round that fails after a round whose point overlapped a pair is
+// solved again cold from the seed, which keeps every pair clear; here that round ends locally
+// infeasible, and the restarts that follow (they now see that status too) solve the plan.
+TEST(SweepCases, AWarmRoundFromInsideAnObstacleIsSolvedAgainCold) {
+  const SmoothingOutcome out = SmoothSweepCase("warm_inside_obstacle.json");
+  EXPECT_GE(out.stats.cold_resolves, 1);
+}
+
+// Random sweep seed 997 (2026-12-24): turn_in_place, rest_to_rest, a sun and three obstacles.
+// The first start ended Infeasible_Problem_Detected at a point that meets every constraint of the
+// stage's validation, the Newton start at its cap, the scaled restart infeasible again
+// (ddp_only). A round that stops without converging at a validated point is solved again warm
+// from it: Ipopt then converges (24 iterations).
+TEST(SweepCases, ARoundThatStopsAtAValidatedPointIsSolvedAgainWarm) {
+  const SmoothingOutcome out = SmoothSweepCase("valid_point_resolve.json");
+  EXPECT_EQ(out.stats.valid_point_resolves, 1);
+}
+
 // A fuzzed scenario (fuzz_capi_solve corpus, 2026-12-24): samples_per_interval 2, collision
 // margin 0, a thin capsule o0 beside the chassis' path. The collision rows hold the margin at
 // their samples (s = 0, ½, 1) only, and the stage's solution took the chassis 2.5 cm into o0

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <string>
@@ -298,13 +299,24 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     restart_cold = true;
     return true;
   };
+  // A pair the previous round's point overlapped without a row (the phrase, for the message):
+  // when the next round, warm from that point, does not converge, it is solved again cold from
+  // the seed, which keeps every pair clear (random sweep --wide seed 3030: round 0 drove the
+  // chassis 0.318 m into a cylinder that no row watched; warm, the restoration phase stalled).
+  std::string overlapped;
+  // Once per start: a round that stops without converging (Ipopt's local infeasibility, the
+  // iteration cap) at a point the validation accepts is solved again warm from that point
+  // (random sweep seed 997: Infeasible_Problem_Detected at a point that meets every constraint
+  // of the validation; warm from it Ipopt converges in 24 iterations).
+  bool valid_point_resolved = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     if (round > 0 && Stopped(opt, &out)) return;
     auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
     next->SetThreads(controls.threads);
     std::vector<double> x_start = next->StartPoint();
     opt.warm = nullptr;
-    if (round > 0 && !restart_cold) {
+    const bool warm_round = round > 0 && !restart_cold;
+    if (warm_round) {
       x_start = run.x;
       warm = MapMultipliers(*nlp, run.multipliers, *next);
       opt.warm = &warm;
@@ -320,6 +332,27 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
     ++out.stats.rounds;
     if (!run.returned_point || !run.converged) {
+      const bool may_resolve = !run.cancelled && !run.time_limit && round + 1 < kMaxRounds;
+      if (may_resolve && run.returned_point && !valid_point_resolved &&
+          ValidateSmoothed(problem, *nlp, run.x, geometry).violations.empty()) {
+        history += "round " + std::to_string(round) + " ended " + run.status +
+                   " at a point that passes the validation, re-solved warm from it; ";
+        out.resolved_failures.push_back(run.status);
+        ++out.stats.valid_point_resolves;
+        valid_point_resolved = true;
+        overlapped.clear();
+        restart_cold = false;
+        continue;
+      }
+      if (warm_round && !overlapped.empty() && may_resolve) {
+        history += "round " + std::to_string(round) + ", warm from a point where " + overlapped +
+                   ", ended " + run.status + ", re-solved cold from the seed; ";
+        out.resolved_failures.push_back(run.status);
+        ++out.stats.cold_resolves;
+        overlapped.clear();
+        restart_cold = true;
+        continue;
+      }
       if (!run.cancelled && !run.time_limit && geometry.rover_planes_at &&
           fix_end(round,
                   "ended " + run.status + (run.message.empty() ? "" : " (" + run.message + ")"))) {
@@ -332,6 +365,13 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     const bool more_rows = !report.missing_collision.empty() || !report.missing_forbidden.empty();
     bool changed = more_rows;
     bool cold = false;
+    overlapped.clear();
+    for (const Violation& v : report.violations) {
+      if (more_rows && overlapped.empty() && v.value < 0.0 &&
+          (v.constraint == "environment_collision" || v.constraint == "self_collision")) {
+        overlapped = v.detail + " overlapped by " + Number(-v.value) + " m";
+      }
+    }
     if (report.shadow_failed && !geometry.fix_last) {
       // The arm bodies have exact shadow rows, so a rover body shades the target.
       const std::string phrase = ShadowPhrase(report);
@@ -576,6 +616,18 @@ SmoothingOutcome SmoothAtSamples(const Problem& problem, const DdpResult& seed,
   // starts solve keeps their result; not the default: on analog1_paper it takes 351
   // iterations to a worse optimum (2.154 against 1.686).
   const std::string first_status = out.smoothed.solver.status;
+  // The restarts follow how the first start ended and also how its rounds that were solved
+  // again ended: the restarts that solved such plans before those re-solves existed still run
+  // (random sweep --wide seed 2012: a warm round stalled, its cold re-solve converged to a point
+  // the validation rejects, and the scaled restart solves it).
+  const std::vector<std::string> resolved = out.resolved_failures;
+  const auto ended = [&](std::initializer_list<const char*> statuses) {
+    for (const char* st : statuses) {
+      if (first_status == st || std::find(resolved.begin(), resolved.end(), st) != resolved.end())
+        return true;
+    }
+    return false;
+  };
   const int first_iterations = out.stats.iterations;
   // The message of a rescued plan names the first start and every restart before the one that
   // solved it, with the iterations of each (solver.iterations counts them all).
@@ -594,14 +646,12 @@ SmoothingOutcome SmoothAtSamples(const Problem& problem, const DdpResult& seed,
     before += std::string("; the ") + name + " did not succeed (" +
               std::to_string(out.stats.iterations - iterations_before) + " iterations)";
   };
-  const bool stuck = first_status == "Maximum_Iterations_Exceeded" ||
-                     first_status == "Infeasible_Problem_Detected";
+  const bool stuck = ended({"Maximum_Iterations_Exceeded", "Infeasible_Problem_Detected"});
   // Restoration failures get the scaled restart alone (the Newton start stalled too, at 3× the
   // time, session 10), and not after the shadow fallback, whose fixed planes or end, not the
   // step lengths, are what fails (analog1_paper).
   const bool restoration =
-      (first_status == "Restoration_Failed" || first_status == "Restoration_Stalled") &&
-      !out.shadow_fallback;
+      ended({"Restoration_Failed", "Restoration_Stalled"}) && !out.shadow_fallback;
   if (!out.success && opt.hessian == SmoothingHessian::kLimitedMemory && (stuck || restoration)) {
     if (stuck) {
       IpoptRunOptions opt_n = opt;
@@ -654,6 +704,8 @@ SmoothingOutcome SmoothTrajectory(const Problem& problem, const DdpResult& seed,
     to->evaluations += from.evaluations;
     to->forbidden_repairs += from.forbidden_repairs;
     to->collision_repairs += from.collision_repairs;
+    to->cold_resolves += from.cold_resolves;
+    to->valid_point_resolves += from.valid_point_resolves;
     to->time_total_s = std::chrono::duration<double>(Clock::now() - start).count();
     to->time_per_iteration_s = to->iterations > 0 ? to->time_solver_s / to->iterations : 0.0;
   };

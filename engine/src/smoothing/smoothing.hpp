@@ -7,6 +7,7 @@
 #include <atomic>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "problem/problem.hpp"
 #include "problem/result.hpp"
@@ -45,6 +46,12 @@ struct SmoothingStats {
   /// Collision rows (interval, pair) whose margin a repair round raised (the pair came inside
   /// the margin between the rows' samples), counted once per raise.
   int collision_repairs = 0;
+  /// Warm rounds that did not converge from a point where a pair overlapped and were solved
+  /// again cold from the seed.
+  int cold_resolves = 0;
+  /// Rounds that stopped without converging at a point the validation accepts and were solved
+  /// again warm from it.
+  int valid_point_resolves = 0;
   int variables = 0;
   int constraints = 0;
   int jacobian_nonzeros = 0;
@@ -70,6 +77,11 @@ struct SmoothingOutcome {
   /// row when the rounds ran out): then, below kDenseRestartSamples samples per interval, the
   /// stage solves once more at that density.
   bool failed_between_samples = false;
+  /// Ipopt's statuses of the rounds that did not converge and were solved again (a warm round
+  /// from a point where a pair overlapped, cold; a round that stopped at a point the validation
+  /// accepts, warm from it): the restarts after a failed start follow them too, as they would
+  /// have without those re-solves.
+  std::vector<std::string> resolved_failures;
   SmoothingStats stats;
 };
 
