@@ -327,6 +327,15 @@ TEST(SweepCases, ARoundThatStopsAtAValidatedPointIsSolvedAgainWarm) {
   EXPECT_EQ(out.stats.valid_point_resolves, 1);
 }
 
+// Random sweep --wide seed 3013 (2026-12-24): `arc`, v_max 0.15 m/s, rest_to_rest, a sun. Every
+// start ended Infeasible_Problem_Detected at a point that meets every row of the NLP to 1e-9 and
+// every constraint of the validation (ddp_only). Warm from that point with its multipliers Ipopt
+// stops so again; from the point alone, with Ipopt's own initial multipliers, it converges.
+TEST(SweepCases, ARoundThatStopsAtAValidatedPointTwiceIsSolvedWithFreshMultipliers) {
+  const SmoothingOutcome out = SmoothSweepCase("valid_point_fresh_multipliers.json");
+  EXPECT_EQ(out.stats.valid_point_resolves, 2);
+}
+
 // A fuzzed scenario (fuzz_capi_solve corpus, 2026-12-24): samples_per_interval 2, collision
 // margin 0, a thin capsule o0 beside the chassis' path. The collision rows hold the margin at
 // their samples (s = 0, ½, 1) only, and the stage's solution took the chassis 2.5 cm into o0

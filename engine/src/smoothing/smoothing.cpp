@@ -304,11 +304,17 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   // the seed, which keeps every pair clear (random sweep --wide seed 3030: round 0 drove the
   // chassis 0.318 m into a cylinder that no row watched; warm, the restoration phase stalled).
   std::string overlapped;
-  // Once per start: a round that stops without converging (Ipopt's local infeasibility, the
-  // iteration cap) at a point the validation accepts is solved again warm from that point
-  // (random sweep seed 997: Infeasible_Problem_Detected at a point that meets every constraint
-  // of the validation; warm from it Ipopt converges in 24 iterations).
-  bool valid_point_resolved = false;
+  // A round that stops without converging (Ipopt's local infeasibility; not the iteration cap,
+  // whose L-BFGS tail the Newton start handles: from the capped point L-BFGS only ran into the
+  // cap again, NewtonStart.ThenAScaledLimitedMemoryStartWhenItFailsToo) at a point the
+  // validation accepts is solved again from that point: warm with its multipliers,
+  // and if that stops so too, from the point alone with Ipopt's own initial multipliers and
+  // barrier (random sweep seed 997: Infeasible_Problem_Detected at a point that meets every
+  // constraint of the validation, and warm from it Ipopt converges in 24 iterations; --wide
+  // seed 3013: warm from it infeasible again, from the point alone it converges). At most these
+  // two per start.
+  int valid_point_resolves = 0;
+  bool drop_multipliers = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     if (round > 0 && Stopped(opt, &out)) return;
     auto next = std::make_unique<SmoothingNlp>(problem, seed, geometry);
@@ -318,9 +324,12 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     const bool warm_round = round > 0 && !restart_cold;
     if (warm_round) {
       x_start = run.x;
-      warm = MapMultipliers(*nlp, run.multipliers, *next);
-      opt.warm = &warm;
+      if (!drop_multipliers) {
+        warm = MapMultipliers(*nlp, run.multipliers, *next);
+        opt.warm = &warm;
+      }
     }
+    drop_multipliers = false;
     nlp = std::move(next);
     run = RunIpopt(*nlp, x_start, opt);
     out.stats.iterations += run.iterations;
@@ -333,13 +342,16 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     ++out.stats.rounds;
     if (!run.returned_point || !run.converged) {
       const bool may_resolve = !run.cancelled && !run.time_limit && round + 1 < kMaxRounds;
-      if (may_resolve && run.returned_point && !valid_point_resolved &&
+      if (may_resolve && run.returned_point && valid_point_resolves < 2 &&
+          run.status != "Maximum_Iterations_Exceeded" &&
           ValidateSmoothed(problem, *nlp, run.x, geometry).violations.empty()) {
+        drop_multipliers = valid_point_resolves == 1;
         history += "round " + std::to_string(round) + " ended " + run.status +
-                   " at a point that passes the validation, re-solved warm from it; ";
+                   " at a point that passes the validation, re-solved from it" +
+                   (drop_multipliers ? " with fresh multipliers; " : " (warm); ");
         out.resolved_failures.push_back(run.status);
         ++out.stats.valid_point_resolves;
-        valid_point_resolved = true;
+        ++valid_point_resolves;
         overlapped.clear();
         restart_cold = false;
         continue;
