@@ -317,6 +317,20 @@ TEST(SweepCases, AWarmRoundFromInsideAnObstacleIsSolvedAgainCold) {
   EXPECT_GE(out.stats.cold_resolves, 1);
 }
 
+// Random sweep --wide seed 2012 (2026-12-24): the first start's warm round 1 began where the
+// chassis overlapped o1 by 0.157 m and stalled in restoration; its cold re-solve converged to a
+// point the validation rejects (the base path enters a forbidden area), so the start ended
+// Solve_Succeeded. The restarts follow the stalled round's status too: the scaled restart, which
+// a stall asks for, solves the plan, as it did before the cold re-solve existed.
+TEST(SweepCases, TheRestartsFollowTheStatusOfAReSolvedRound) {
+  const SmoothingOutcome out = SmoothSweepCase("cold_resolve_then_restart.json");
+  EXPECT_GE(out.stats.cold_resolves, 1);
+  EXPECT_NE(out.smoothed.solver.message.find(
+                "solved by the limited-memory restart with the initial matrix scaled by"),
+            std::string::npos)
+      << out.smoothed.solver.message;
+}
+
 // Random sweep seed 997 (2026-12-24): turn_in_place, rest_to_rest, a sun and three obstacles.
 // The first start ended Infeasible_Problem_Detected at a point that meets every constraint of the
 // stage's validation, the Newton start at its cap, the scaled restart infeasible again
