@@ -312,8 +312,11 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   // barrier (random sweep seed 997: Infeasible_Problem_Detected at a point that meets every
   // constraint of the validation, and warm from it Ipopt converges in 24 iterations; --wide
   // seed 3013: warm from it infeasible again, from the point alone it converges). At most these
-  // two per start.
+  // two per start, and one cold re-solve; none in the Newton start, whose finite-difference
+  // Hessians make every round costly (random sweep seed 703: 2.0 s → 10.3 s of a failing
+  // smoothing with re-solves in every start, most of it there).
   int valid_point_resolves = 0;
+  bool cold_resolved = false;
   bool drop_multipliers = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     if (round > 0 && Stopped(opt, &out)) return;
@@ -341,7 +344,8 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.stats.jacobian_nonzeros = nlp->JacobianNonzeros();
     ++out.stats.rounds;
     if (!run.returned_point || !run.converged) {
-      const bool may_resolve = !run.cancelled && !run.time_limit && round + 1 < kMaxRounds;
+      const bool may_resolve = !run.cancelled && !run.time_limit && round + 1 < kMaxRounds &&
+                               opt.hessian != SmoothingHessian::kFiniteDifference;
       if (may_resolve && run.returned_point && valid_point_resolves < 2 &&
           run.status != "Maximum_Iterations_Exceeded" &&
           ValidateSmoothed(problem, *nlp, run.x, geometry).violations.empty()) {
@@ -356,7 +360,8 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
         restart_cold = false;
         continue;
       }
-      if (warm_round && !overlapped.empty() && may_resolve) {
+      if (warm_round && !overlapped.empty() && may_resolve && !cold_resolved) {
+        cold_resolved = true;
         history += "round " + std::to_string(round) + ", warm from a point where " + overlapped +
                    ", ended " + run.status + ", re-solved cold from the seed; ";
         out.resolved_failures.push_back(run.status);
