@@ -310,7 +310,7 @@ TEST(SweepCases, HolonomicArcIntervalKeepsTheBaseSpeed) {
 // chassis against the cylinder o0 (far from the seed); round 0 drove the chassis 0.318 m into it,
 // and round 1, warm from there with the pair's rows, stalled in restoration; the scaled restart
 // failed too (ddp_only). A warm round that fails after a round whose point overlapped a pair is
-// solved again cold from the seed, which keeps every pair clear; here that round ends locally
+// solved again cold from the seed, which is clear of o0; here that round ends locally
 // infeasible, and the restarts that follow (they now see that status too) solve the plan.
 TEST(SweepCases, AWarmRoundFromInsideAnObstacleIsSolvedAgainCold) {
   const SmoothingOutcome out = SmoothSweepCase("warm_inside_obstacle.json");

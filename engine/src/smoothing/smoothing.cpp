@@ -301,8 +301,9 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
   };
   // A pair the previous round's point overlapped without a row (the phrase, for the message):
   // when the next round, warm from that point, does not converge, it is solved again cold from
-  // the seed, which keeps every pair clear (random sweep --wide seed 3030: round 0 drove the
-  // chassis 0.318 m into a cylinder that no row watched; warm, the restoration phase stalled).
+  // the seed, whose poses the DDP checked clear of every pair (random sweep --wide seed 3030: round
+  // 0 drove the chassis 0.318 m into a cylinder that no row watched; warm, the restoration phase
+  // stalled).
   std::string overlapped;
   // A round that stops without converging (Ipopt's local infeasibility; not the iteration cap,
   // whose L-BFGS tail the Newton start handles: from the capped point L-BFGS only ran into the
