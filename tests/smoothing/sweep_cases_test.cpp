@@ -219,6 +219,29 @@ TEST(RestToRest, CostlierThanTheSeedSaysWhy) {
                        {"costs more than the DDP seed", "rest_to_rest false frees the ends"});
 }
 
+// Random sweep --wide seed 4016 (2026-12-24): rest_to_rest, and the task's TCP moves at 0.22 m/s
+// over interval 1. The first start stops Infeasible_Problem_Detected with the TCP 2.4 cm off the
+// task there, and no restart converges to a validated plan. The message says, once, that
+// rest_to_rest holds the arm still at the start (it said so only for a converged start, and
+// then once per start); with rest_to_rest false the plan smooths.
+TEST(RestToRest, AStartThatStopsSaysWhyOnce) {
+  Problem p;
+  const DdpOutcome ddp = LoadSweepCase("rest_to_rest_unconverged.json", &p);
+  ASSERT_EQ(ddp.status, PlanStatus::kOptimal);
+  const SmoothingOutcome out = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_FALSE(out.success);
+  const std::string& m = out.smoothed.solver.message;
+  const std::string hint =
+      "Infeasible_Problem_Detected; rest_to_rest holds the arm still at the start while the "
+      "task's TCP moves at 0.2198812 m/s over interval 1 (rest_to_rest false frees the ends)";
+  EXPECT_NE(m.find(hint), std::string::npos) << m;
+  EXPECT_EQ(m.find("rest_to_rest holds"), m.rfind("rest_to_rest holds")) << m;
+  p.planner.smoothing.rest_to_rest = false;
+  const SmoothingOutcome free_ends = SmoothTrajectory(p, ddp.result, test::TestControls());
+  EXPECT_TRUE(free_ends.success) << free_ends.smoothed.solver.message;
+  if (free_ends.success) test::ExpectCheckerPasses(p, free_ends.smoothed.trajectory);
+}
+
 // Random sweep --wide seed 1166: three waypoints, `arc` without reverse. The default L-BFGS
 // (initial matrix sᵀy/sᵀs) stops at the iteration cap and the Newton start fails too; L-BFGS with
 // the initial matrix scaled by yᵀy/sᵀy converges to a validated plan cheaper than the seed.

@@ -453,6 +453,9 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     out.smoothed.solver.message = history + run.message;
     x = run.x;
     report = ValidateSmoothed(problem, *nlp, x, geometry);
+    // Where Ipopt stopped, the TCP can be off the task on an interval whose end rest_to_rest
+    // holds still (random sweep --wide seed 4016: every start stops so).
+    out.smoothed.solver.message += RestToRestTcpHint(problem, report);
   }
   out.violations = report.violations;
   out.smoothed.trajectory = SampleTrajectory(problem, *nlp, x);
@@ -512,9 +515,23 @@ bool AnotherStart(const Problem& problem, const DdpResult& seed, const Smoothing
   // Either start converging with only between-samples violations asks for the denser restart.
   out->failed_between_samples = out->failed_between_samples || other.failed_between_samples;
   out->smoothed.solver.iterations = other.stats.iterations;
-  out->smoothed.solver.message +=
-      fails + (other.smoothed.solver.message.empty() ? other.smoothed.solver.status
-                                                     : other.smoothed.solver.message);
+  std::string message = other.smoothed.solver.message.empty() ? other.smoothed.solver.status
+                                                              : other.smoothed.solver.message;
+  // The rest_to_rest hint once: a later start that ends the same way does not repeat it.
+  static const std::string kHint = "; rest_to_rest holds";
+  static const std::string kHintEnd = "(rest_to_rest false frees the ends)";
+  for (std::size_t at = message.find(kHint); at != std::string::npos;
+       at = message.find(kHint, at)) {
+    const std::size_t end = message.find(kHintEnd, at);
+    if (end == std::string::npos) break;
+    const std::size_t length = end + kHintEnd.size() - at;
+    if (out->smoothed.solver.message.find(message.substr(at, length)) != std::string::npos) {
+      message.erase(at, length);
+    } else {
+      at += length;
+    }
+  }
+  out->smoothed.solver.message += fails + message;
   return false;
 }
 
