@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "check/checker.hpp"
+#include "collision/collision_model.hpp"
 #include "ddp/ddp_solver.hpp"
 #include "ddp/node_checks.hpp"
 #include "forbidden/forbidden_map.hpp"
@@ -386,6 +387,29 @@ TEST(CollisionRepair, APairInsideTheMarginBetweenTheSamplesIsRepaired) {
   // Repaired at the scenario's 2 samples per interval, not by the denser restart.
   EXPECT_EQ(out.smoothed.solver.message.find("samples per interval"), std::string::npos)
       << out.smoothed.solver.message;
+}
+
+// Random sweep --wide seed 4154 (2026-12-24): one mesh obstacle o0 beside the start. The smoothed
+// start held wheel_fl 0.0200029 m from o0 by FCL's GJK distance, which the collision rows and the
+// validation use for a cylinder against a mesh, and 0.0199997 m by the checker's exact distance:
+// the stage called it a success and the planner's checker rejected the plan (ddp_only). Pairs
+// that FCL measures are validated kFclDistanceError beyond the margin, and the repair round
+// raises the pair's row; the result passes the checker (SmoothSweepCase).
+TEST(CollisionRepair, AnFclPairAtTheMarginIsRepairedBeyondFclsError) {
+  Problem p;
+  (void)LoadSweepCase("fcl_distance_error.json", &p);
+  const CollisionModel model(p.robot, p.environment, p.planner);
+  int fcl_pairs = 0;
+  for (int i = 0; i < static_cast<int>(model.Pairs().size()); ++i) {
+    fcl_pairs += model.PairUsesFcl(i) ? 1 : 0;
+    // The ground has analytic distances for every shape.
+    if (model.Pairs()[static_cast<std::size_t>(i)].kind == PairKind::kGround) {
+      EXPECT_FALSE(model.PairUsesFcl(i));
+    }
+  }
+  EXPECT_GT(fcl_pairs, 0);
+  const SmoothingOutcome out = SmoothSweepCase("fcl_distance_error.json");
+  EXPECT_GE(out.stats.collision_repairs, 1);
 }
 
 // A fuzzed scenario (fuzz_capi_solve corpus with smoothing turned on, 2026-12-24): 2 samples per

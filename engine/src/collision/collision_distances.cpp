@@ -8,6 +8,7 @@
 namespace owb {
 
 using collision_detail::Shape;
+using collision_detail::ShapeType;
 
 void CollisionModel::Distances(std::span<const CollisionPair> pairs, const Eigen::Isometry3d& X_WB,
                                const ArmPoints& p_W, double cutoff, CollisionData* data,
@@ -52,6 +53,23 @@ void CollisionModel::SignedDistances(const Eigen::Isometry3d& X_WB, const ArmPoi
                                      double cutoff, CollisionData* data,
                                      std::span<PairDistance> out) const {
   Distances(pairs_, X_WB, p_W, cutoff, data, out);
+}
+
+bool CollisionModel::PairUsesFcl(int pair) const {
+  const CollisionPair& cp = pairs_[static_cast<std::size_t>(pair)];
+  if (cp.kind == PairKind::kGround) return false;  // analytic for every shape
+  const auto type_of_body = [&](int body) {
+    const BodyGeom& b = bodies_[static_cast<std::size_t>(body)];
+    if (!b.arm) return b.shape_B.type;
+    return b.cylinder ? ShapeType::kCylinder : ShapeType::kCapsule;
+  };
+  const ShapeType a = type_of_body(cp.a);
+  const ShapeType b = cp.kind == PairKind::kSelf ? type_of_body(cp.b)
+                                                 : obstacles_[static_cast<std::size_t>(cp.b)].type;
+  // ShapeWitness: exact kernels for a capsule against a capsule, box or cylinder.
+  const bool exact = (a == ShapeType::kCapsule && b != ShapeType::kMesh) ||
+                     (b == ShapeType::kCapsule && a != ShapeType::kMesh);
+  return !exact;
 }
 
 void CollisionModel::PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB,

@@ -56,6 +56,12 @@ void SkeletonPoints(const kern::ArmSkeleton& skeleton, double tool_length,
 
 enum class PairKind : std::uint8_t { kSelf, kEnvironment, kGround };
 
+/// What FCL's GJK distance (libccd, iterative) is allowed to be off by, m: a rover wheel
+/// 0.0199997 m from a mesh by the checker's exact support-function distance measured 0.0200029
+/// by FCL (random sweep --wide seed 4154: 3.2e-6 m), so the smoothing validates such pairs this
+/// much beyond the margin.
+inline constexpr double kFclDistanceError = 1e-5;
+
 /// One checked pair. a: a robot body index (RobotModel::bodies). b: a robot body index (kSelf),
 /// an obstacle index into Environment::obstacles (kEnvironment), -1 (kGround).
 struct CollisionPair {
@@ -143,6 +149,11 @@ class CollisionModel {
   /// +infinity for all exact. No allocation except inside FCL for mesh pairs.
   void SignedDistances(const Eigen::Isometry3d& X_WB, const ArmPoints& p_W, double cutoff,
                        CollisionData* data, std::span<PairDistance> out) const;
+
+  /// Whether pair `pair` (index into Pairs()) is measured by FCL's GJK (libccd) rather than by
+  /// an exact primitive kernel: every pair without a capsule, and a capsule against a mesh. Its
+  /// distance can then be off by up to kFclDistanceError.
+  [[nodiscard]] bool PairUsesFcl(int pair) const;
 
   /// One pair (index into Pairs()), exact.
   void PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB, const ArmPoints& p_W,
