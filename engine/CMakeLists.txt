@@ -49,6 +49,8 @@ add_library(owb_engine STATIC
   src/smoothing/smoothing_ipopt.cpp
   src/smoothing/smoothing_validate.cpp
   src/smoothing/smoothing.cpp
+  src/smoothing/smoothing_messages.cpp
+  src/smoothing/smoothing_repair.cpp
 )
 target_include_directories(owb_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(owb_engine PUBLIC owb_kernels PRIVATE owb_warnings TBB::tbb fcl PkgConfig::IPOPT

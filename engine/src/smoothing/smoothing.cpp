@@ -19,7 +19,9 @@
 #include "cost/trajectory_cost.hpp"
 #include "forbidden/forbidden_map.hpp"
 #include "smoothing/smoothing_ipopt.hpp"
+#include "smoothing/smoothing_messages.hpp"
 #include "smoothing/smoothing_nlp.hpp"
+#include "smoothing/smoothing_repair.hpp"
 #include "smoothing/smoothing_validate.hpp"
 
 namespace owb {
@@ -36,12 +38,6 @@ constexpr double kElasticTcpWeight = 10.0;     // ℓ1 weight of the TCP toleran
 // below this), and it shrinks an interval's tolerance² by the excess² and this factor.
 constexpr double kTcpRepairPenalty = 1e-6;
 constexpr double kTcpRepairShrink = 0.99;
-// The forbidden repair round (RepairForbidden): the first extra clearance, m, and the largest.
-constexpr double kForbiddenRepairStep = 1e-4;
-constexpr double kForbiddenRepairMax = 0.03;
-// The collision repair round (RepairCollision): the smallest extra margin, m, and the largest.
-constexpr double kCollisionRepairStep = 1e-4;
-constexpr double kCollisionRepairMax = 0.03;
 // The denser restart runs only with at least this much of the time limit left, s.
 constexpr double kDenseRestartMinSeconds = 0.1;
 // The Newton start's iteration cap, NewtonStartIterations: kNewtonWork / N (a finite-difference
@@ -94,17 +90,6 @@ void SelectRows(const Problem& problem, const SmoothingNlp& nlp, const std::vect
       }
     }
   }
-}
-
-/// Sorted, without duplicates (as SmoothingGeometry wants its rows).
-void Normalize(std::vector<GeometryRowSpec>* rows) {
-  std::sort(rows->begin(), rows->end());
-  rows->erase(std::unique(rows->begin(), rows->end()), rows->end());
-}
-
-void Merge(std::vector<GeometryRowSpec>* rows, const std::vector<GeometryRowSpec>& more) {
-  rows->insert(rows->end(), more.begin(), more.end());
-  Normalize(rows);
 }
 
 /// The multipliers of `m` (a solution of `from`) for the rows and variables of `to`: rows that
@@ -166,90 +151,6 @@ Trajectory SampleTrajectory(const Problem& problem, const SmoothingNlp& nlp,
     tr.qdd.push_back(qdd);
   }
   return tr;
-}
-
-// %.7g: enough digits for costs of any scale (std::to_string's %f printed 0.000011 > 0.000011).
-std::string Number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.7g", v);
-  return buf;
-}
-
-// Why the TCP can miss its tolerance on the first or last interval: the arm starts (ends) at
-// rest while the task's TCP moves at full speed there (the task path is linear in t between
-// waypoints), and the base alone may not follow it (random sweep --wide: 5 of 17 ddp_only plans
-// of seeds 1104-1203, 3 of them optimal with free ends). "" when neither end interval failed.
-std::string RestToRestTcpHint(const Problem& problem, const ValidationReport& report) {
-  const auto& wps = problem.task.waypoints;
-  const int n = static_cast<int>(wps.size());
-  if (!problem.planner.smoothing.rest_to_rest) return "";
-  const auto failed = [&](int i) {
-    return i < static_cast<int>(report.tcp_excess.size()) && report.tcp_excess[i] > 0.0;
-  };
-  const auto speed = [&](int i) {
-    return (wps[i].p - wps[i - 1].p).norm() / (wps[i].t - wps[i - 1].t);
-  };
-  // Only where the task moves more than the tolerance over the interval: a TCP that barely
-  // moves there cannot lag behind it by that much.
-  const double tol = problem.planner.smoothing.tcp_tolerance;
-  const auto moves = [&](int i) { return (wps[i].p - wps[i - 1].p).norm() > tol; };
-  std::string hint;
-  if (failed(1) && moves(1)) {
-    hint = std::string("; rest_to_rest holds the arm still at the ") +
-           (n == 2 ? "start and the end" : "start") + " while the task's TCP moves at " +
-           Number(speed(1)) + " m/s over interval 1";
-  } else if (failed(n - 1) && moves(n - 1)) {
-    hint = "; rest_to_rest holds the arm still at the end while the task's TCP moves at " +
-           Number(speed(n - 1)) + " m/s over interval " + std::to_string(n - 1);
-  } else {
-    return "";
-  }
-  return hint + " (rest_to_rest false frees the ends)";
-}
-
-// The forbidden repair round: the rows hold the clearance at their samples, but the exact base
-// path can enter an area between them (an arc bulging into an edge by ~κΔs²/8, a segment
-// cutting a corner). Each such interval gets rows for every footprint point and its rows'
-// clearance raised (kForbiddenRepairStep, then ×3 per round, never beyond kForbiddenRepairMax;
-// within kMaxRounds that is at most 8.1 mm). Returns how many intervals were raised.
-int RepairForbidden(const Problem& problem, const ValidationReport& report,
-                    SmoothingGeometry* geometry) {
-  const int points = static_cast<int>(FootprintPoints(problem).size());
-  int changed = 0;
-  for (const int i : report.forbidden_path) {
-    const double extra = geometry->ForbiddenExtra(i);
-    const double next = std::max(kForbiddenRepairStep, 3.0 * extra);
-    if (next > kForbiddenRepairMax) continue;
-    if (geometry->forbidden_extra.size() <= static_cast<std::size_t>(i)) {
-      geometry->forbidden_extra.resize(static_cast<std::size_t>(i) + 1, 0.0);
-    }
-    geometry->forbidden_extra[static_cast<std::size_t>(i)] = next;
-    std::vector<GeometryRowSpec> all(static_cast<std::size_t>(points));
-    for (int f = 0; f < points; ++f) all[static_cast<std::size_t>(f)] = {i, f};
-    Merge(&geometry->forbidden_rows, all);
-    ++changed;
-  }
-  return changed;
-}
-
-// The collision repair round: the rows hold the margin at their samples (a soft minimum over
-// them), but a pair can come closer between two samples. Each row whose pair the validation found
-// inside the margin gets its margin raised: by twice the shortfall and at least
-// kCollisionRepairStep, at least ×3 the previous extra, never beyond kCollisionRepairMax.
-// Returns how many rows were raised.
-int RepairCollision(const ValidationReport& report, SmoothingGeometry* geometry) {
-  int changed = 0;
-  for (const auto& [row, shortfall] : report.collision_shortfall) {
-    if (!(shortfall > 0.0)) continue;
-    const double extra = geometry->CollisionExtra(row);
-    const double next =
-        std::min(kCollisionRepairMax,
-                 std::max({kCollisionRepairStep, 3.0 * extra, extra + 2.0 * shortfall}));
-    if (!(next > extra)) continue;  // already at the largest
-    geometry->collision_extra[row] = next;
-    ++changed;
-  }
-  return changed;
 }
 
 // A stop requested now (cancel flag or deadline): recorded in the outcome as Ipopt would.
@@ -515,23 +416,10 @@ bool AnotherStart(const Problem& problem, const DdpResult& seed, const Smoothing
   // Either start converging with only between-samples violations asks for the denser restart.
   out->failed_between_samples = out->failed_between_samples || other.failed_between_samples;
   out->smoothed.solver.iterations = other.stats.iterations;
-  std::string message = other.smoothed.solver.message.empty() ? other.smoothed.solver.status
-                                                              : other.smoothed.solver.message;
-  // The rest_to_rest hint once: a later start that ends the same way does not repeat it.
-  static const std::string kHint = "; rest_to_rest holds";
-  static const std::string kHintEnd = "(rest_to_rest false frees the ends)";
-  for (std::size_t at = message.find(kHint); at != std::string::npos;
-       at = message.find(kHint, at)) {
-    const std::size_t end = message.find(kHintEnd, at);
-    if (end == std::string::npos) break;
-    const std::size_t length = end + kHintEnd.size() - at;
-    if (out->smoothed.solver.message.find(message.substr(at, length)) != std::string::npos) {
-      message.erase(at, length);
-    } else {
-      at += length;
-    }
-  }
-  out->smoothed.solver.message += fails + message;
+  AppendStartMessage(fails,
+                     other.smoothed.solver.message.empty() ? other.smoothed.solver.status
+                                                           : other.smoothed.solver.message,
+                     &out->smoothed.solver.message);
   return false;
 }
 
