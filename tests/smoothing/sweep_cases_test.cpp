@@ -14,6 +14,7 @@
 //   collision pair broken between them.
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -25,6 +26,7 @@
 #include "ddp/node_checks.hpp"
 #include "forbidden/forbidden_map.hpp"
 #include "io/scenario_reader.hpp"
+#include "robot/robot_kinematics.hpp"
 #include "smoothing/smoothing.hpp"
 #include "smoothing/smoothing_hessian.hpp"
 #include "smoothing/smoothing_ipopt.hpp"
@@ -397,8 +399,11 @@ TEST(CollisionRepair, APairInsideTheMarginBetweenTheSamplesIsRepaired) {
 // raises the pair's row; the result passes the checker (SmoothSweepCase).
 TEST(CollisionRepair, AnFclPairAtTheMarginIsRepairedBeyondFclsError) {
   Problem p;
-  (void)LoadSweepCase("fcl_distance_error.json", &p);
+  const DdpOutcome ddp = LoadSweepCase("fcl_distance_error.json", &p);
   const CollisionModel model(p.robot, p.environment, p.planner);
+  CollisionData data(model);
+  RobotPoints pts;
+  RobotForward(p.robot, ddp.result.trajectory.q.front(), &pts);
   int fcl_pairs = 0;
   for (int i = 0; i < static_cast<int>(model.Pairs().size()); ++i) {
     fcl_pairs += model.PairUsesFcl(i) ? 1 : 0;
@@ -406,6 +411,11 @@ TEST(CollisionRepair, AnFclPairAtTheMarginIsRepairedBeyondFclsError) {
     if (model.Pairs()[static_cast<std::size_t>(i)].kind == PairKind::kGround) {
       EXPECT_FALSE(model.PairUsesFcl(i));
     }
+    // PairUsesFcl says what the distance computation does: it calls FCL exactly for those.
+    const std::int64_t before = data.counters.fcl_calls;
+    PairDistance d;
+    model.PairSignedDistance(i, pts.X_WB, pts.p_W, &data, &d);
+    EXPECT_EQ(data.counters.fcl_calls > before, model.PairUsesFcl(i)) << "pair " << i;
   }
   EXPECT_GT(fcl_pairs, 0);
   const SmoothingOutcome out = SmoothSweepCase("fcl_distance_error.json");

@@ -66,10 +66,7 @@ bool CollisionModel::PairUsesFcl(int pair) const {
   const ShapeType a = type_of_body(cp.a);
   const ShapeType b = cp.kind == PairKind::kSelf ? type_of_body(cp.b)
                                                  : obstacles_[static_cast<std::size_t>(cp.b)].type;
-  // ShapeWitness: exact kernels for a capsule against a capsule, box or cylinder.
-  const bool exact = (a == ShapeType::kCapsule && b != ShapeType::kMesh) ||
-                     (b == ShapeType::kCapsule && a != ShapeType::kMesh);
-  return !exact;
+  return collision_detail::WitnessUsesFcl(a, b);
 }
 
 void CollisionModel::PairSignedDistance(int pair, const Eigen::Isometry3d& X_WB,

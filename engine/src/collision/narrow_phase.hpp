@@ -55,6 +55,13 @@ double ShapeDistance(const Shape& a, const Shape& b, const CollisionModelImpl& i
 
 /// Signed distance with witness points (kern::Witness conventions: A = a, B = b); FCL pairs
 /// use libccd's EPA in penetration.
+/// Whether ShapeWitness (and ShapeDistance) measure a and b with FCL's GJK rather than with an
+/// exact kernel: exact for a capsule against a capsule, box or cylinder, FCL otherwise.
+[[nodiscard]] inline bool WitnessUsesFcl(ShapeType a, ShapeType b) {
+  const bool exact = (a == ShapeType::kCapsule && b != ShapeType::kMesh) ||
+                     (b == ShapeType::kCapsule && a != ShapeType::kMesh);
+  return !exact;
+}
 void ShapeWitness(const Shape& a, const Shape& b, const CollisionModelImpl& impl,
                   std::int64_t* fcl_calls, kern::Witness* w);
 

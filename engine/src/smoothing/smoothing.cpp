@@ -286,9 +286,11 @@ void SolveRounds(const Problem& problem, const DdpResult& seed, const SmoothingC
     bool cold = false;
     overlapped.clear();
     for (const Violation& v : report.violations) {
-      if (more_rows && overlapped.empty() && v.value < 0.0 &&
+      if (!more_rows) break;
+      if (v.value < 0.0 &&
           (v.constraint == "environment_collision" || v.constraint == "self_collision")) {
         overlapped = v.detail + " overlapped by " + Number(-v.value) + " m";
+        break;
       }
     }
     if (report.shadow_failed && !geometry.fix_last) {

@@ -4,6 +4,14 @@
 #include <cstdio>
 
 namespace owb {
+namespace {
+
+// The rest_to_rest hint's first and last words: RestToRestTcpHint writes them,
+// AppendStartMessage finds a hint by them.
+constexpr const char* kHintStart = "; rest_to_rest holds";
+constexpr const char* kHintEnd = "(rest_to_rest false frees the ends)";
+
+}  // namespace
 
 std::string Number(double v) {
   char buf[32];
@@ -27,26 +35,25 @@ std::string RestToRestTcpHint(const Problem& problem, const ValidationReport& re
   const auto moves = [&](int i) { return (wps[i].p - wps[i - 1].p).norm() > tol; };
   std::string hint;
   if (failed(1) && moves(1)) {
-    hint = std::string("; rest_to_rest holds the arm still at the ") +
+    hint = std::string(kHintStart) + " the arm still at the " +
            (n == 2 ? "start and the end" : "start") + " while the task's TCP moves at " +
            Number(speed(1)) + " m/s over interval 1";
   } else if (failed(n - 1) && moves(n - 1)) {
-    hint = "; rest_to_rest holds the arm still at the end while the task's TCP moves at " +
+    hint = std::string(kHintStart) + " the arm still at the end while the task's TCP moves at " +
            Number(speed(n - 1)) + " m/s over interval " + std::to_string(n - 1);
   } else {
     return "";
   }
-  return hint + " (rest_to_rest false frees the ends)";
+  return hint + " " + kHintEnd;
 }
 
 void AppendStartMessage(const std::string& fails, std::string message, std::string* to) {
-  static const std::string kHint = "; rest_to_rest holds";
-  static const std::string kHintEnd = "(rest_to_rest false frees the ends)";
-  for (std::size_t at = message.find(kHint); at != std::string::npos;
-       at = message.find(kHint, at)) {
-    const std::size_t end = message.find(kHintEnd, at);
+  const std::string end_words = kHintEnd;
+  for (std::size_t at = message.find(kHintStart); at != std::string::npos;
+       at = message.find(kHintStart, at)) {
+    const std::size_t end = message.find(end_words, at);
     if (end == std::string::npos) break;
-    const std::size_t length = end + kHintEnd.size() - at;
+    const std::size_t length = end + end_words.size() - at;
     if (to->find(message.substr(at, length)) != std::string::npos) {
       message.erase(at, length);
     } else {

@@ -130,8 +130,8 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
       // exact (random sweep --wide seed 4154: 0.0200029 here, 0.0199997 there). The repair round
       // then raises the pair's row; the violation names this stricter limit.
       const bool fcl = geometry.collision->PairUsesFcl(pi);
-      const double need = fcl ? margin + kFclDistanceError : margin * (1.0 - 1e-9) - 1e-12;
-      if (!(d >= need)) {  // NaN too
+      const double limit = fcl ? margin + kFclDistanceError : margin;
+      if (!(d >= (fcl ? limit : margin * (1.0 - 1e-9) - 1e-12))) {  // NaN too
         std::string detail = robot.bodies[pairs[p].a].name + " vs ";
         if (pairs[p].kind == PairKind::kSelf)
           detail += robot.bodies[pairs[p].b].name;
@@ -140,12 +140,12 @@ ValidationReport ValidateSmoothed(const Problem& problem, const SmoothingNlp& nl
         else
           detail += problem.environment.obstacles[pairs[p].b].id;
         out.Add(pairs[p].kind == PairKind::kSelf ? "self_collision" : "environment_collision", t, d,
-                fcl ? need : margin, detail);
+                limit, detail);
         if (have_c.count({i, pi}) != 0) {
           // The pair's row held the margin at its samples (a soft minimum over them): the
           // shortfall is between them, for the repair round.
           double& worst = report.collision_shortfall[{i, pi}];
-          worst = std::max(worst, std::isnan(d) ? margin : (fcl ? need : margin) - d);
+          worst = std::max(worst, std::isnan(d) ? margin : limit - d);
         } else {
           add_c.insert({i, pi});
         }
